@@ -6,8 +6,48 @@
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
 #include "seamnet/eval/stitch_eval.h"
+#include "seamnet/nn/runtime.h"
+#include "seamnet/train/topology_train.h"
 
 namespace seamnet::cli {
+
+namespace {
+
+void register_eval_topology(CLI::App& eval) {
+  auto* t = eval.add_subcommand("topology", "Table-1 metrics of a topology model on a cache split");
+  auto cache = std::make_shared<std::string>();
+  auto model = std::make_shared<std::string>();
+  auto part = std::make_shared<std::string>("val");
+  auto json_out = std::make_shared<std::string>();
+  auto limit = std::make_shared<int64_t>(0);
+  auto threads = std::make_shared<int>(2);
+  t->add_option("--cache", *cache, "dataset cache folder or .snc file")->required();
+  t->add_option("--model", *model, "topology model (seamnet train topology)")->required();
+  t->add_option("--part", *part, "split part when --cache is a folder: val or train")->capture_default_str();
+  t->add_option("--json", *json_out, "also write the scores as JSON");
+  t->add_option("--limit", *limit, "evaluate only the first N garments");
+  t->add_option("-j,--threads", *threads, "LibTorch threads")->capture_default_str();
+  t->callback([=]() {
+    nn::set_num_threads(*threads);
+    std::string meta;
+    nn::TopologyNet net = nn::load_topology_net(*model, &meta);
+    const std::string file = seamnet::train::cache_file(*cache, *part);
+    const auto garments = seamnet::train::load_cache(file, *limit);
+    if (garments.empty()) throw Error(file + ": no garments");
+    const auto s = seamnet::train::evaluate_topology(net, garments, true);
+    std::cout << *model << " on " << file << " (" << garments.size() << " garments)\n"
+              << format_topology_scores(s);
+    if (!json_out->empty()) {
+      Json j = topology_scores_json(s);
+      j["model"] = *model;
+      j["cache"] = file;
+      j["options"] = Json::parse(nn::topology_net_options_to_json(net->options));
+      write_file_atomic(*json_out, j.dump(2) + "\n");
+    }
+  });
+}
+
+}  // namespace
 
 void register_eval(CLI::App& app) {
   auto* eval = app.add_subcommand("eval", "Evaluate predictions against ground truth");
@@ -39,6 +79,7 @@ void register_eval(CLI::App& app) {
     std::cout << format_stitch_scores(r);
     if (!json_out->empty()) write_file_atomic(*json_out, stitch_scores_json(r).dump(2) + "\n");
   });
+  register_eval_topology(*eval);
 }
 
 }  // namespace seamnet::cli

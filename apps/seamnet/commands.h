@@ -13,5 +13,6 @@ void register_convert(CLI::App& app);
 void register_raster(CLI::App& app);
 void register_dataset(CLI::App& app);
 void register_eval(CLI::App& app);
+void register_train(CLI::App& app);
 
 }  // namespace seamnet::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   seamnet::cli::register_raster(app);
   seamnet::cli::register_dataset(app);
   seamnet::cli::register_eval(app);
+  seamnet::cli::register_train(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

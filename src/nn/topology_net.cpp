@@ -19,6 +19,7 @@ namespace {
 
 constexpr const char* kOptionsKey = "seamnet.topology_net.options";
 constexpr const char* kFormatKey = "seamnet.topology_net.format";
+constexpr const char* kMetadataKey = "seamnet.topology_net.metadata";
 constexpr int64_t kFormatVersion = 1;
 
 json cnn_to_json(const EfficientNetOptions& o) {
@@ -298,10 +299,11 @@ int64_t parameter_count(const torch::nn::Module& module) {
   return n;
 }
 
-void save_topology_net(const TopologyNet& net, const std::string& path) {
+void save_topology_net(const TopologyNet& net, const std::string& path, const std::string& metadata_json) {
   torch::serialize::OutputArchive archive;
   archive.write(kFormatKey, c10::IValue(kFormatVersion));
   archive.write(kOptionsKey, c10::IValue(topology_net_options_to_json(net->options)));
+  archive.write(kMetadataKey, c10::IValue(metadata_json));
   // A CUDA-trained net loads anywhere: load_topology_net remaps storages to the CPU.
   net->save(archive);
   std::string bytes;
@@ -312,7 +314,7 @@ void save_topology_net(const TopologyNet& net, const std::string& path) {
   write_file_atomic(path, bytes);
 }
 
-TopologyNet load_topology_net(const std::string& path) {
+TopologyNet load_topology_net(const std::string& path, std::string* metadata_json) {
   const std::string bytes = read_text_file(path);
   torch::serialize::InputArchive archive;
   c10::IValue format, options_json;
@@ -328,6 +330,10 @@ TopologyNet load_topology_net(const std::string& path) {
   SEAMNET_CHECK(format.isInt() && format.toInt() == kFormatVersion,
                 path << ": unsupported topology net format");
   SEAMNET_CHECK(options_json.isString(), path << ": options entry is not a string");
+  if (metadata_json) {
+    c10::IValue meta;
+    *metadata_json = archive.try_read(kMetadataKey, meta) && meta.isString() ? meta.toStringRef() : "{}";
+  }
   TopologyNet net(topology_net_options_from_json(options_json.toStringRef()));
 
   // InputArchive::read replaces tensors without comparing shapes: check them ourselves.

@@ -83,6 +83,24 @@ if has_command dataset; then
   check dataset-not-a-corpus 105 "$BIN" dataset build --in "$TMP/none" --out "$TMP/cache"
   expect_absent dataset-not-a-corpus "$TMP/cache"
 fi
+if has_command train; then
+  check train-no-cache 1 "$BIN" train topology --cache "$TMP/nocache" --out "$TMP/t.pt"
+  expect_output train-no-cache "$TMP/nocache"
+  expect_absent train-no-cache "$TMP/t.pt"
+  # A tiny run end to end: cache → train 1 epoch → eval with JSON.
+  check dataset-tiny 0 "$BIN" dataset build --in "$DATA/raster/corpus" --out "$TMP/tiny" --res 32 --samples 32 -q
+  printf '{"seed":1,"val_fraction":0.5,"train":["tiny_a"],"val":["tiny_b"]}' >"$TMP/split.json"
+  check dataset-tiny-split 0 "$BIN" dataset build --in "$DATA/raster/corpus" --out "$TMP/tiny" --res 32 --samples 32 --split "$TMP/split.json" -q
+  check train-tiny 0 "$BIN" train topology --cache "$TMP/tiny" --out "$TMP/t.pt" --epochs 1 --width-mult 0.25 --depth-mult 0.25 --hidden-dim 16 --head-dim 4 -j 1 -q
+  expect_output train-tiny "LA(%)"
+  check eval-topology 0 "$BIN" eval topology --cache "$TMP/tiny" --model "$TMP/t.pt" --json "$TMP/t.json" -j 1
+  expect_output eval-topology "E-F1"
+  [ -s "$TMP/t.json" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL eval-topology: no JSON"; }
+  echo "not a model" >"$TMP/bad.pt"
+  check eval-bad-model 1 "$BIN" eval topology --cache "$TMP/tiny" --model "$TMP/bad.pt" --json "$TMP/bad.json.out"
+  expect_output eval-bad-model "bad.pt"
+  expect_absent eval-bad-model "$TMP/bad.json.out"
+fi
 # No temporary files left next to outputs.
 leftovers=$(find "$TMP" -name '.*.tmp*' | wc -l)
 [ "$leftovers" -eq 0 ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL temporaries left: $leftovers"; }

@@ -168,12 +168,16 @@ TORCH_MODULE(TopologyNet);
 /// Number of scalar parameters of a module (all of them, trainable or not).
 int64_t parameter_count(const torch::nn::Module& module);
 
-/// Writes parameters, buffers and options to `path` (via a temporary file and a rename, so a
-/// failure leaves no half-written file). Throws seamnet::Error on I/O failure.
-void save_topology_net(const TopologyNet& net, const std::string& path);
+/// Writes parameters, buffers, options and a free-form metadata JSON string (the raster options the
+/// net was trained with, the chosen connectivity threshold, training provenance) to `path` (via a
+/// temporary file and a rename, so a failure leaves no half-written file). Throws seamnet::Error on
+/// I/O failure.
+void save_topology_net(const TopologyNet& net, const std::string& path,
+                       const std::string& metadata_json = "{}");
 
 /// Rebuilds a net from a file written by save_topology_net (options included), on the CPU.
 /// Throws seamnet::Error when the file is missing, not such an archive, or does not match.
-TopologyNet load_topology_net(const std::string& path);
+/// `metadata_json` (optional) receives the stored metadata, "{}" for files written without it.
+TopologyNet load_topology_net(const std::string& path, std::string* metadata_json = nullptr);
 
 }  // namespace seamnet::nn

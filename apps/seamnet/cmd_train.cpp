@@ -1,0 +1,70 @@
+// seamnet train …: trains the networks on a dataset cache (seamnet dataset build).
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "seamnet/train/progress.h"
+#include "seamnet/train/topology_train.h"
+
+namespace seamnet::cli {
+
+namespace {
+
+void register_train_topology(CLI::App& train) {
+  auto* t = train.add_subcommand("topology", "Train the stage-1 topology network (labels + connectivity)");
+  auto o = std::make_shared<seamnet::train::TopologyTrainOptions>();
+  auto cache = std::make_shared<std::string>();
+  auto no_gnn = std::make_shared<bool>(false), no_ef = std::make_shared<bool>(false);
+  auto no_bk = std::make_shared<bool>(false), no_td = std::make_shared<bool>(false);
+  auto quiet = std::make_shared<bool>(false);
+  auto width = std::make_shared<double>(o->net.cnn().width_mult());
+  auto depth = std::make_shared<double>(o->net.cnn().depth_mult());
+  auto hidden = std::make_shared<int64_t>(o->net.hidden_dim());
+  auto head_dim = std::make_shared<int64_t>(o->net.head_dim());
+  t->add_option("--cache", *cache, "dataset cache folder (train.snc + val.snc)")->required();
+  t->add_option("--out", o->out, "model file to write (best validation score); also <out>.ckpt, <out>.csv")->required();
+  t->add_option("--epochs", o->epochs, "epochs (the cosine schedule spans them)")->capture_default_str();
+  t->add_option("--batch", o->batch, "garments per step")->capture_default_str();
+  t->add_option("--lr", o->lr, "peak learning rate (AdamW)")->capture_default_str();
+  t->add_option("--weight-decay", o->weight_decay, "AdamW weight decay")->capture_default_str();
+  t->add_option("--clip", o->clip, "gradient clipping, global L2 norm")->capture_default_str();
+  t->add_option("--warmup", o->warmup_steps, "linear warm-up steps")->capture_default_str();
+  t->add_option("--seed", o->seed, "seed (initialisation, shuffling, graphs, dropout)")->capture_default_str();
+  t->add_option("-j,--threads", o->threads, "LibTorch threads")->capture_default_str();
+  t->add_option("--max-minutes", o->max_minutes, "stop after the epoch that passes this wall time");
+  t->add_option("--train-limit", o->train_limit, "use only the first N training garments");
+  t->add_option("--val-limit", o->val_limit, "use only the first N validation garments");
+  t->add_option("--width-mult", *width, "CNN width multiplier")->capture_default_str();
+  t->add_option("--depth-mult", *depth, "CNN depth multiplier")->capture_default_str();
+  t->add_option("--hidden-dim", *hidden, "graph attention width")->capture_default_str();
+  t->add_option("--head-dim", *head_dim, "graph attention width per head (4 heads)")->capture_default_str();
+  t->add_flag("--resume", o->resume, "continue from <out>.ckpt");
+  t->add_flag("--no-gnn", *no_gnn, "ablation: no graph attention layers");
+  t->add_flag("--no-edge-features", *no_ef, "ablation: no explicit pair features");
+  t->add_flag("--no-boundary-mask", *no_bk, "ablation: no boundary-mask image channel");
+  t->add_flag("--no-tangent-distance", *no_td, "ablation: no tangent and distance channels");
+  t->add_flag("-q,--quiet", *quiet, "no progress output");
+  t->callback([=]() {
+    o->train_cache = seamnet::train::cache_file(*cache, "train");
+    o->val_cache = seamnet::train::cache_file(*cache, "val");
+    o->net.use_gnn(!*no_gnn).use_edge_features(!*no_ef).use_boundary_mask(!*no_bk)
+        .use_tangent_distance(!*no_td);
+    o->net.cnn().width_mult(*width).depth_mult(*depth);
+    o->net.hidden_dim(*hidden).head_dim(*head_dim);
+    o->progress = !*quiet;
+    const auto r = seamnet::train::train_topology(*o);
+    std::cout << "trained " << r.epochs_done << " epochs in " << seamnet::train::format_duration(r.seconds)
+              << "; best epoch " << r.best_epoch << " → " << o->out << "\n"
+              << seamnet::format_topology_scores(r.best);
+  });
+}
+
+}  // namespace
+
+void register_train(CLI::App& app) {
+  auto* train = app.add_subcommand("train", "Train the networks on a dataset cache");
+  train->require_subcommand(1);
+  register_train_topology(*train);
+}
+
+}  // namespace seamnet::cli

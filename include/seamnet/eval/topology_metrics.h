@@ -1,0 +1,57 @@
+#pragma once
+/// Stage-1 metrics (paper Table 1), computed from plain numbers so they live in the core library.
+///
+/// Definitions (docs/RESULTS.md repeats them next to the table):
+///   LA    label accuracy: correct / labelled panels, over all panels of all garments (micro).
+///   pairs every unordered pair {i, j}, i ≠ j, of panels of the same garment; positive when the
+///         ground truth sews them together. Scores are the predicted connection probabilities.
+///   E-P, E-R, E-F1 at threshold t: a pair is predicted connected when score ≥ t; precision,
+///         recall and F1 over all pairs of all garments (micro).
+///   THR   the t maximising E-F1 over the distinct scores (ties broken towards the larger t);
+///         E-F1, E-P, E-R are reported at THR.
+///   MAP   average precision of the pair ranking, micro over all pairs:
+///         AP = Σ_k P(k) · 1[pair k positive] / #positives, pairs sorted by decreasing score,
+///         tied scores form one block (each positive of the block gets the block's end precision).
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace seamnet {
+
+/// Accumulates panels and pairs garment by garment.
+class TopologyMetrics {
+ public:
+  explicit TopologyMetrics(int num_labels = 12);
+
+  /// One panel: ground truth (−1 = unknown, not counted) and prediction.
+  void add_label(int truth, int predicted);
+  /// One unordered pair: score in [0, 1] and ground truth.
+  void add_pair(float score, bool connected);
+
+  struct Scores {
+    double label_accuracy = 0;  ///< LA in [0, 1]
+    double f1 = 0, precision = 0, recall = 0, threshold = 0.5;  ///< at THR
+    double f1_at_half = 0;      ///< E-F1 at t = 0.5, for reference
+    double average_precision = 0;  ///< MAP
+    int64_t panels = 0, pairs = 0, positive_pairs = 0;
+    std::vector<double> class_accuracy;   ///< per class (NaN when the class never occurs)
+    std::vector<int64_t> class_count;
+    std::vector<std::vector<int64_t>> confusion;  ///< [truth][predicted]
+  };
+  Scores compute() const;
+
+ private:
+  int num_labels_;
+  std::vector<std::vector<int64_t>> confusion_;
+  std::vector<std::pair<float, bool>> pairs_;
+};
+
+/// The scores as a multi-line table (Table-1 columns, per-class accuracy, confusion matrix).
+std::string format_topology_scores(const TopologyMetrics::Scores& s);
+nlohmann::json topology_scores_json(const TopologyMetrics::Scores& s);
+
+}  // namespace seamnet

@@ -1,0 +1,133 @@
+#include "seamnet/eval/topology_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "seamnet/core/error.h"
+#include "seamnet/pattern/labels.h"
+
+namespace seamnet {
+
+TopologyMetrics::TopologyMetrics(int num_labels)
+    : num_labels_(num_labels),
+      confusion_(static_cast<size_t>(num_labels), std::vector<int64_t>(static_cast<size_t>(num_labels), 0)) {
+  SEAMNET_CHECK(num_labels > 0, "TopologyMetrics: num_labels must be > 0");
+}
+
+void TopologyMetrics::add_label(int truth, int predicted) {
+  if (truth < 0) return;
+  SEAMNET_CHECK(truth < num_labels_ && predicted >= 0 && predicted < num_labels_,
+                "TopologyMetrics: label out of range (" << truth << ", " << predicted << ")");
+  ++confusion_[static_cast<size_t>(truth)][static_cast<size_t>(predicted)];
+}
+
+void TopologyMetrics::add_pair(float score, bool connected) { pairs_.emplace_back(score, connected); }
+
+TopologyMetrics::Scores TopologyMetrics::compute() const {
+  Scores s;
+  s.confusion = confusion_;
+  s.class_accuracy.assign(static_cast<size_t>(num_labels_), std::numeric_limits<double>::quiet_NaN());
+  s.class_count.assign(static_cast<size_t>(num_labels_), 0);
+  int64_t correct = 0;
+  for (int a = 0; a < num_labels_; ++a) {
+    int64_t row = 0;
+    for (int b = 0; b < num_labels_; ++b) row += confusion_[a][b];
+    s.class_count[a] = row;
+    s.panels += row;
+    correct += confusion_[a][a];
+    if (row > 0) s.class_accuracy[a] = static_cast<double>(confusion_[a][a]) / row;
+  }
+  s.label_accuracy = s.panels ? static_cast<double>(correct) / s.panels : 0.0;
+
+  std::vector<std::pair<float, bool>> sorted = pairs_;
+  std::sort(sorted.begin(), sorted.end(),
+            [](const auto& x, const auto& y) { return x.first > y.first; });
+  s.pairs = static_cast<int64_t>(sorted.size());
+  for (const auto& p : sorted) s.positive_pairs += p.second;
+  if (s.pairs == 0) return s;
+
+  // Walk blocks of equal score from the top: after each block, predicting "score ≥ block score"
+  // gives tp/fp; AP adds the block's positives at the block-end precision.
+  int64_t tp = 0, fp = 0, tp_half = 0, fp_half = 0;
+  double best_f1 = -1, ap = 0;
+  for (size_t i = 0; i < sorted.size();) {
+    size_t j = i;
+    int64_t block_pos = 0;
+    while (j < sorted.size() && sorted[j].first == sorted[i].first) block_pos += sorted[j++].second;
+    tp += block_pos;
+    fp += static_cast<int64_t>(j - i) - block_pos;
+    const double precision = static_cast<double>(tp) / (tp + fp);
+    const double recall = s.positive_pairs ? static_cast<double>(tp) / s.positive_pairs : 0.0;
+    const double f1 = tp ? 2 * precision * recall / (precision + recall) : 0.0;
+    if (f1 > best_f1) {  // strictly better only: ties keep the larger threshold (seen first)
+      best_f1 = f1;
+      s.f1 = f1;
+      s.precision = precision;
+      s.recall = recall;
+      s.threshold = sorted[i].first;
+    }
+    if (sorted[i].first >= 0.5f) {
+      tp_half = tp;
+      fp_half = fp;
+    }
+    ap += block_pos * precision;
+    i = j;
+  }
+  s.average_precision = s.positive_pairs ? ap / s.positive_pairs : 0.0;
+  if (tp_half > 0) {
+    const double p = static_cast<double>(tp_half) / (tp_half + fp_half);
+    const double r = static_cast<double>(tp_half) / s.positive_pairs;
+    s.f1_at_half = 2 * p * r / (p + r);
+  }
+  return s;
+}
+
+std::string format_topology_scores(const TopologyMetrics::Scores& s) {
+  std::ostringstream o;
+  o << std::fixed;
+  o << "panels " << s.panels << ", pairs " << s.pairs << " (" << s.positive_pairs << " sewn)\n";
+  o << "   LA(%)    E-F1     THR     E-P     E-R     MAP   E-F1@0.5\n";
+  o << std::setprecision(2) << std::setw(8) << 100 * s.label_accuracy << std::setprecision(4)
+    << std::setw(8) << s.f1 << std::setw(8) << s.threshold << std::setw(8) << s.precision
+    << std::setw(8) << s.recall << std::setw(8) << s.average_precision << std::setw(11)
+    << s.f1_at_half << "\n\nper-class accuracy\n";
+  const int n = static_cast<int>(s.class_accuracy.size());
+  for (int a = 0; a < n; ++a) {
+    o << "  " << std::left << std::setw(20) << label_name(a) << std::right << std::setw(7)
+      << s.class_count[a] << "  ";
+    if (s.class_count[a]) o << std::setprecision(2) << std::setw(6) << 100 * s.class_accuracy[a] << " %\n";
+    else o << "     –\n";
+  }
+  o << "\nconfusion matrix (rows: truth, columns: predicted, order as above)\n";
+  for (int a = 0; a < n; ++a) {
+    o << "  " << std::setw(2) << a << " ";
+    for (int b = 0; b < n; ++b) o << std::setw(6) << s.confusion[a][b];
+    o << "\n";
+  }
+  return o.str();
+}
+
+nlohmann::json topology_scores_json(const TopologyMetrics::Scores& s) {
+  nlohmann::json classes = nlohmann::json::array();
+  for (size_t a = 0; a < s.class_accuracy.size(); ++a)
+    classes.push_back({{"label", label_key(static_cast<int>(a))},
+                       {"count", s.class_count[a]},
+                       {"accuracy", s.class_count[a] ? nlohmann::json(s.class_accuracy[a]) : nlohmann::json()}});
+  return {{"label_accuracy", s.label_accuracy},
+          {"edge_f1", s.f1},
+          {"threshold", s.threshold},
+          {"edge_precision", s.precision},
+          {"edge_recall", s.recall},
+          {"edge_f1_at_0.5", s.f1_at_half},
+          {"map", s.average_precision},
+          {"panels", s.panels},
+          {"pairs", s.pairs},
+          {"positive_pairs", s.positive_pairs},
+          {"classes", classes},
+          {"confusion", s.confusion}};
+}
+
+}  // namespace seamnet

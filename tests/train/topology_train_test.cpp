@@ -1,0 +1,140 @@
+// The stage-1 trainer on a two-garment cache built from the test corpus: epochs, CSV log, best
+// model with metadata, resume continuing the same run, mismatched resume rejected.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "nn/nn_test_util.h"
+#include "seamnet/core/error.h"
+#include "seamnet/raster/dataset.h"
+#include "seamnet/train/progress.h"
+#include "seamnet/train/topology_train.h"
+
+namespace seamnet::train {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kCorpus = std::string(SEAMNET_TEST_DATA) + "/raster/corpus";
+
+std::string temp_dir(const std::string& name) {
+  std::string d = ::testing::TempDir() + "seamnet_train_" + name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// train.snc = tiny_a, val.snc = tiny_b, at R = 32.
+std::string tiny_cache() {
+  static const std::string dir = [] {
+    const std::string d = temp_dir("cache");
+    raster::Split split;
+    split.train = {"tiny_a"};
+    split.val = {"tiny_b"};
+    raster::DatasetBuildOptions o;
+    o.input.raster.res_px = 32;
+    o.input.raster.samples = 32;
+    raster::build_dataset(raster::read_corpus(kCorpus), &split, d, o);
+    return d;
+  }();
+  return dir;
+}
+
+int csv_rows(const std::string& path) {
+  std::ifstream in(path);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n - 1;
+}
+
+TopologyTrainOptions tiny_run(const std::string& out) {
+  TopologyTrainOptions o;
+  o.train_cache = cache_file(tiny_cache(), "train");
+  o.val_cache = cache_file(tiny_cache(), "val");
+  o.out = out;
+  o.net.cnn(nn::EfficientNetOptions().width_mult(0.25).depth_mult(0.25).num_stages(3).embed_dim(16).mlp_hidden(16))
+      .hidden_dim(16).heads(2).head_dim(4).head_hidden(16).pair_dim(8);
+  o.epochs = 2;
+  o.batch = 1;
+  o.lr = 1e-3;
+  o.warmup_steps = 0;
+  o.threads = nn::test::threads();
+  o.progress = false;
+  return o;
+}
+
+TEST(TopologyTrain, EpochsLogBestModelAndResume) {
+  const std::string dir = temp_dir("run");
+  TopologyTrainOptions o = tiny_run(dir + "/topo.pt");
+  const TopologyTrainResult r = train_topology(o);
+  EXPECT_EQ(r.epochs_done, 2);
+  EXPECT_GE(r.best_epoch, 1);
+  EXPECT_EQ(csv_rows(o.out + ".csv"), 2);
+  ASSERT_TRUE(fs::exists(o.out + ".ckpt"));
+
+  std::string meta;
+  nn::TopologyNet net = nn::load_topology_net(o.out, &meta);
+  const nlohmann::json m = nlohmann::json::parse(meta);
+  EXPECT_EQ(m["raster"]["raster"]["res_px"], 32);
+  EXPECT_TRUE(m.contains("connectivity_threshold"));
+  const auto val = load_cache(o.val_cache);
+  const TopologyMetrics::Scores s = evaluate_topology(net, val);
+  EXPECT_EQ(s.panels, 2);  // tiny_b: two labelled panels
+  EXPECT_NEAR(s.label_accuracy, m["trained"]["val"]["label_accuracy"].get<double>(), 1e-9);
+
+  // Resume to 3 epochs: one more CSV row, epochs 1–2 not repeated.
+  o.epochs = 3;
+  o.resume = true;
+  const TopologyTrainResult r2 = train_topology(o);
+  EXPECT_EQ(r2.epochs_done, 3);
+  EXPECT_EQ(csv_rows(o.out + ".csv"), 3);
+
+  // Resuming with other network options is refused with a message naming the checkpoint.
+  o.epochs = 4;
+  o.net.use_gnn(false);
+  try {
+    train_topology(o);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("topo.pt.ckpt"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TopologyTrain, SameSeedSameModel) {
+  const std::string dir = temp_dir("seed");
+  TopologyTrainOptions a = tiny_run(dir + "/a.pt"), b = tiny_run(dir + "/b.pt");
+  a.threads = b.threads = 1;
+  a.epochs = b.epochs = 1;
+  train_topology(a);
+  train_topology(b);
+  nn::TopologyNet na = nn::load_topology_net(a.out), nb = nn::load_topology_net(b.out);
+  auto pa = na->parameters(), pb = nb->parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(torch::equal(pa[i], pb[i])) << i;
+}
+
+TEST(TopologyTrain, MissingCacheIsAClearError) {
+  EXPECT_THROW(cache_file("/nonexistent/cache", "train"), Error);
+  const std::string dir = temp_dir("nocache");
+  EXPECT_THROW(cache_file(dir, "train"), Error);  // folder without train.snc
+}
+
+TEST(TrainProgress, CosineScheduleAndCsvHeaderCheck) {
+  EXPECT_DOUBLE_EQ(cosine_lr(1.0, 0.0, 0, 10), 1.0);
+  EXPECT_NEAR(cosine_lr(1.0, 0.0, 5, 10), 0.5, 1e-12);
+  EXPECT_NEAR(cosine_lr(1.0, 0.1, 10, 10), 0.1, 1e-12);
+  EXPECT_NEAR(cosine_lr(1.0, 0.0, 0, 10, 4), 0.25, 1e-12);  // warm-up: (step + 1) / warmup
+  EXPECT_EQ(format_duration(3725), "1h02m");
+  EXPECT_EQ(format_duration(187), "3m07s");
+  const std::string dir = temp_dir("csv");
+  { CsvLog log(dir + "/a.csv", {"x", "y"}, false); log.row({1, 2}); }
+  { CsvLog log(dir + "/a.csv", {"x", "y"}, true); log.row({3, 4}); }
+  EXPECT_EQ(csv_rows(dir + "/a.csv"), 2);
+  EXPECT_THROW(CsvLog(dir + "/a.csv", {"x", "z"}, true), Error);
+  CsvLog log(dir + "/b.csv", {"x"}, false);
+  EXPECT_THROW(log.row({1, 2}), Error);
+}
+
+}  // namespace
+}  // namespace seamnet::train
