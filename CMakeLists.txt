@@ -38,7 +38,7 @@ target_compile_options(seamnet_core PRIVATE -Wall -Wextra)
 
 # --- seamnet_nn: the networks, training and inference (LibTorch) --------------------------------
 find_package(Torch REQUIRED)
-file(GLOB SEAMNET_NN_SOURCES CONFIGURE_DEPENDS src/nn/*.cpp src/train/*.cpp)
+file(GLOB SEAMNET_NN_SOURCES CONFIGURE_DEPENDS src/nn/*.cpp src/train/*.cpp src/predict/*.cpp)
 add_library(seamnet_nn ${SEAMNET_NN_SOURCES})
 target_include_directories(seamnet_nn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(seamnet_nn PUBLIC seamnet_core ${TORCH_LIBRARIES})

@@ -7,6 +7,7 @@
 #include "seamnet/core/file_util.h"
 #include "seamnet/eval/stitch_eval.h"
 #include "seamnet/nn/runtime.h"
+#include "seamnet/train/seam_train.h"
 #include "seamnet/train/topology_train.h"
 
 namespace seamnet::cli {
@@ -47,6 +48,41 @@ void register_eval_topology(CLI::App& eval) {
   });
 }
 
+void register_eval_seam(CLI::App& eval) {
+  auto* t = eval.add_subcommand("seam", "Table-2 metrics of a seam model on a cache split (ground-truth graph)");
+  auto cache = std::make_shared<std::string>();
+  auto model = std::make_shared<std::string>();
+  auto part = std::make_shared<std::string>("val");
+  auto json_out = std::make_shared<std::string>();
+  auto limit = std::make_shared<int64_t>(0);
+  auto threads = std::make_shared<int>(2);
+  auto no_false = std::make_shared<bool>(false), pairwise = std::make_shared<bool>(false);
+  t->add_option("--cache", *cache, "dataset cache folder or .snc file")->required();
+  t->add_option("--model", *model, "seam model (seamnet train seam)")->required();
+  t->add_option("--part", *part, "split part when --cache is a folder: val or train")->capture_default_str();
+  t->add_option("--json", *json_out, "also write the scores as JSON");
+  t->add_option("--limit", *limit, "evaluate only the first N garments");
+  t->add_option("-j,--threads", *threads, "LibTorch threads")->capture_default_str();
+  t->add_flag("--no-false-pairs", *no_false, "only the ground-truth pairs (no empty-rate measurement)");
+  t->add_flag("--initial", *pairwise, "score the initial maps I0 (pairwise decoder d0) instead");
+  t->callback([=]() {
+    nn::set_num_threads(*threads);
+    nn::SeamNet net = nn::load_seam_net(*model);
+    const std::string file = seamnet::train::cache_file(*cache, *part);
+    const auto garments = seamnet::train::load_cache(file, *limit);
+    if (garments.empty()) throw Error(file + ": no garments");
+    const auto s = seamnet::train::evaluate_seam(net, garments, *pairwise, !*no_false, {}, true);
+    std::cout << *model << " on " << file << " (" << garments.size() << " garments)\n" << format_seam_scores(s);
+    if (!json_out->empty()) {
+      Json j = seam_scores_json(s);
+      j["model"] = *model;
+      j["cache"] = file;
+      j["options"] = Json::parse(nn::seam_net_options_to_json(net->options));
+      write_file_atomic(*json_out, j.dump(2) + "\n");
+    }
+  });
+}
+
 }  // namespace
 
 void register_eval(CLI::App& app) {
@@ -80,6 +116,7 @@ void register_eval(CLI::App& app) {
     if (!json_out->empty()) write_file_atomic(*json_out, stitch_scores_json(r).dump(2) + "\n");
   });
   register_eval_topology(*eval);
+  register_eval_seam(*eval);
 }
 
 }  // namespace seamnet::cli

@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "seamnet/train/progress.h"
+#include "seamnet/train/seam_train.h"
 #include "seamnet/train/topology_train.h"
 
 namespace seamnet::cli {
@@ -59,12 +60,61 @@ void register_train_topology(CLI::App& train) {
   });
 }
 
+void register_train_seam(CLI::App& train) {
+  auto* t = train.add_subcommand("seam", "Train the stage-2 seam network (pre-training + fine-tuning)");
+  auto o = std::make_shared<seamnet::train::SeamTrainOptions>();
+  auto cache = std::make_shared<std::string>();
+  auto no_gnn = std::make_shared<bool>(false), no_pretrain = std::make_shared<bool>(false);
+  auto plain = std::make_shared<bool>(false), image_only = std::make_shared<bool>(false);
+  auto no_bk = std::make_shared<bool>(false), no_tu = std::make_shared<bool>(false);
+  auto quiet = std::make_shared<bool>(false);
+  auto widths = std::make_shared<std::vector<int64_t>>(o->net.widths());
+  t->add_option("--cache", *cache, "dataset cache folder (train.snc + val.snc)")->required();
+  t->add_option("--out", o->out, "model file to write (best validation score); also <out>.ckpt, <out>.csv")->required();
+  t->add_option("--pretrain-epochs", o->pretrain_epochs, "pairwise pre-training epochs (no GNN)")->capture_default_str();
+  t->add_option("--epochs", o->epochs, "end-to-end fine-tuning epochs")->capture_default_str();
+  t->add_option("--batch", o->batch, "garments per step")->capture_default_str();
+  t->add_option("--lr", o->lr, "peak learning rate (AdamW)")->capture_default_str();
+  t->add_option("--weight-decay", o->weight_decay, "AdamW weight decay")->capture_default_str();
+  t->add_option("--clip", o->clip, "gradient clipping, global L2 norm")->capture_default_str();
+  t->add_option("--warmup", o->warmup_steps, "linear warm-up steps per phase")->capture_default_str();
+  t->add_option("--seed", o->seed, "seed (initialisation, shuffling, false pairs)")->capture_default_str();
+  t->add_option("-j,--threads", o->threads, "LibTorch threads")->capture_default_str();
+  t->add_option("--max-minutes", o->max_minutes, "stop after the epoch that passes this wall time");
+  t->add_option("--train-limit", o->train_limit, "use only the first N training garments");
+  t->add_option("--val-limit", o->val_limit, "use only the first N validation garments");
+  t->add_option("--epoch-size", o->epoch_size, "garments per epoch, drawn per epoch (0: all)");
+  t->add_option("--widths", *widths, "U-Net level widths, e.g. 16 32 64 128")->capture_default_str();
+  t->add_option("--false-pair-ratio", o->sampling.false_pair_ratio, "false pairs per GT pair")->capture_default_str();
+  t->add_flag("--resume", o->resume, "continue from <out>.ckpt");
+  t->add_flag("--no-gnn", *no_gnn, "ablation: no edge refinement");
+  t->add_flag("--no-pretrain", *no_pretrain, "ablation: no pairwise pre-training");
+  t->add_flag("--plain-cnn", *plain, "ablation: decoders without U-Net skips");
+  t->add_flag("--image-only", *image_only, "ablation: no descriptors and semantics in the node features");
+  t->add_flag("--no-boundary-mask", *no_bk, "ablation: no boundary-mask image channel");
+  t->add_flag("--no-tangent-uniform", *no_tu, "ablation: no tangent and uniform-mask channels");
+  t->add_flag("-q,--quiet", *quiet, "no progress output");
+  t->callback([=]() {
+    o->train_cache = seamnet::train::cache_file(*cache, "train");
+    o->val_cache = seamnet::train::cache_file(*cache, "val");
+    o->net.use_gnn(!*no_gnn).use_skips(!*plain).image_only(*image_only).use_boundary_mask(!*no_bk)
+        .use_tangent_uniform(!*no_tu).widths(*widths);
+    if (*no_pretrain) o->pretrain_epochs = 0;
+    o->progress = !*quiet;
+    const auto r = seamnet::train::train_seam(*o);
+    std::cout << "trained " << r.epochs_done << " epochs in " << seamnet::train::format_duration(r.seconds)
+              << "; best epoch " << r.best_epoch << " → " << o->out << "\n"
+              << seamnet::format_seam_scores(r.best);
+  });
+}
+
 }  // namespace
 
 void register_train(CLI::App& app) {
   auto* train = app.add_subcommand("train", "Train the networks on a dataset cache");
   train->require_subcommand(1);
   register_train_topology(*train);
+  register_train_seam(*train);
 }
 
 }  // namespace seamnet::cli

@@ -14,5 +14,6 @@ void register_raster(CLI::App& app);
 void register_dataset(CLI::App& app);
 void register_eval(CLI::App& app);
 void register_train(CLI::App& app);
+void register_predict(CLI::App& app);
 
 }  // namespace seamnet::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   seamnet::cli::register_dataset(app);
   seamnet::cli::register_eval(app);
   seamnet::cli::register_train(app);
+  seamnet::cli::register_predict(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -360,8 +360,10 @@ Seam sub_seam(const Seam& s, double u0, double u1, const Boundary& ba, const Bou
 bool trim_side_a(Seam& s, const BoundaryInterval& taken, const std::vector<Boundary>& bs, const ReconstructOptions& opt) {
   const Boundary& ba = bs[s.panel_a];
   double L = ba.length();
+  // Any overlap at an end is trimmed, however small: the stitch writer needs every boundary
+  // stretch in at most one seam. Only an overlap inside the side makes the seam give way.
   double ov = interval_overlap(s.a, taken, L);
-  if (ov <= opt.overlap_tol_cm) return true;
+  if (ov <= 1e-9) return true;
   if (ov >= s.a.length_cm - opt.min_segment_cm) return false;
   double u0 = 0, u1 = 1;
   if (interval_covers(taken, s.a.start_cm, L)) u0 = ov / s.a.length_cm;
@@ -495,7 +497,11 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
         if (!ok) break;
       }
     }
-    if (s.panel_a == s.panel_b && interval_overlap(s.a, s.b, bs[s.panel_a].length()) > opt.overlap_tol_cm) ok = false;
+    if (ok && s.panel_a == s.panel_b && interval_overlap(s.a, s.b, bs[s.panel_a].length()) > 1e-9) {
+      Seam f = flip_sides(s);  // a self seam's two sides must not share a stretch either
+      ok = trim_side_a(f, s.a, bs, opt);
+      if (ok) s = flip_sides(f);
+    }
     if (!ok || s.a.length_cm < opt.min_segment_cm || s.b.length_cm < opt.min_segment_cm) continue;
     taken[s.panel_a].push_back(s.a);
     taken[s.panel_b].push_back(s.b);

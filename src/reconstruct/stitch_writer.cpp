@@ -10,6 +10,11 @@
 #include "seamnet/pattern/labels.h"
 
 namespace seamnet {
+
+namespace {
+constexpr double kCutEps = 1e-6;  // cm
+}  // namespace
+
 namespace {
 
 // Fraction along B (in the seam's knot space) → fraction along A: the inverse of the knot map.
@@ -83,12 +88,14 @@ StitchedPattern apply_seams(const Pattern& input, const std::vector<Seam>& seams
     const Boundary& ba = orig[s.panel_a];
     const Boundary& bb = orig[s.panel_b];
     for (int k = 0; k < ba.edge_count(); ++k) {
+      // A vertex within snap_cm of an end (bounds included, up to rounding) is where that end
+      // snaps to, not an inner cut: a cut there would make a sliver piece on the next edge.
       double d = ba.forward_distance(s.a.start_cm, ba.edge_start(k));
-      if (d > opt.snap_cm && d < s.a.length_cm - opt.snap_cm) u.push_back(d / s.a.length_cm);
+      if (d > opt.snap_cm + kCutEps && d < s.a.length_cm - opt.snap_cm - kCutEps) u.push_back(d / s.a.length_cm);
     }
     for (int k = 0; k < bb.edge_count(); ++k) {
       double d = bb.forward_distance(s.b.start_cm, bb.edge_start(k));
-      if (d > opt.snap_cm && d < s.b.length_cm - opt.snap_cm)
+      if (d > opt.snap_cm + kCutEps && d < s.b.length_cm - opt.snap_cm - kCutEps)
         u.push_back(u_a_of_u_b(s, u_b_of_position(s, bb.edge_start(k), bb)));
     }
     // Knot boundaries of merged seams too, so each piece has one gathering ratio.

@@ -15,6 +15,7 @@
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
 #include "seamnet/nn/runtime.h"
+#include "seamnet/train/checkpoint.h"
 #include "seamnet/train/progress.h"
 
 namespace seamnet::train {
@@ -116,66 +117,6 @@ json scores_summary(const TopologyMetrics::Scores& s) {
           {"edge_precision", s.precision},      {"edge_recall", s.recall}, {"map", s.average_precision}};
 }
 
-void set_lr(torch::optim::AdamW& opt, double lr) {
-  for (auto& group : opt.param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
-}
-
-struct CheckpointState {
-  int64_t epoch = 0, step = 0, best_epoch = 0;
-  double best_score = -1;
-};
-
-void save_checkpoint(const std::string& path, nn::TopologyNet& net, torch::optim::AdamW& opt,
-                     const CheckpointState& st) {
-  torch::serialize::OutputArchive archive, model, optim;
-  archive.write("format", c10::IValue(std::string(kCheckpointFormat)));
-  archive.write("options", c10::IValue(nn::topology_net_options_to_json(net->options)));
-  archive.write("epoch", c10::IValue(st.epoch));
-  archive.write("step", c10::IValue(st.step));
-  archive.write("best_epoch", c10::IValue(st.best_epoch));
-  archive.write("best_score", c10::IValue(st.best_score));
-  net->save(model);
-  opt.save(optim);
-  archive.write("model", model);
-  archive.write("optimizer", optim);
-  std::string bytes;
-  archive.save_to([&bytes](const void* data, size_t size) -> size_t {
-    bytes.append(static_cast<const char*>(data), size);
-    return size;
-  });
-  write_file_atomic(path, bytes);
-}
-
-CheckpointState load_checkpoint(const std::string& path, nn::TopologyNet& net, torch::optim::AdamW& opt) {
-  const std::string bytes = read_text_file(path);
-  torch::serialize::InputArchive archive, model, optim;
-  CheckpointState st;
-  try {
-    archive.load_from(bytes.data(), bytes.size(), torch::kCPU);
-    c10::IValue v;
-    archive.read("format", v);
-    SEAMNET_CHECK(v.isString() && v.toStringRef() == kCheckpointFormat, path << ": not a topology training checkpoint");
-    archive.read("options", v);
-    SEAMNET_CHECK(v.toStringRef() == nn::topology_net_options_to_json(net->options),
-                  path << ": checkpoint was trained with other network options; resume with the same flags");
-    archive.read("epoch", v);
-    st.epoch = v.toInt();
-    archive.read("step", v);
-    st.step = v.toInt();
-    archive.read("best_epoch", v);
-    st.best_epoch = v.toInt();
-    archive.read("best_score", v);
-    st.best_score = v.toDouble();
-    archive.read("model", model);
-    archive.read("optimizer", optim);
-    net->load(model);
-    opt.load(optim);
-  } catch (const c10::Error& e) {
-    throw Error(path + ": cannot resume from this checkpoint (" + e.what_without_backtrace() + ")");
-  }
-  return st;
-}
-
 }  // namespace
 
 TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
@@ -211,9 +152,9 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
   torch::manual_seed(o.seed);
   nn::TopologyNet net(o.net);
   torch::optim::AdamW opt(net->parameters(), torch::optim::AdamWOptions(o.lr).weight_decay(o.weight_decay));
-  CheckpointState st;
+  TrainState st;
   if (o.resume && fs::exists(ckpt_path)) {
-    st = load_checkpoint(ckpt_path, net, opt);
+    st = load_checkpoint(ckpt_path, kCheckpointFormat, nn::topology_net_options_to_json(net->options), *net, opt);
     if (o.progress) std::cerr << "resuming after epoch " << st.epoch << " (step " << st.step << ")\n";
   } else if (o.resume && o.progress) {
     std::cerr << "no checkpoint at " << ckpt_path << ": starting fresh\n";
@@ -246,7 +187,7 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
     double lr = o.lr;
     for (int64_t b = 0; b < steps_per_epoch; ++b) {
       lr = cosine_lr(o.lr, o.lr * o.lr_min_ratio, st.step, total_steps, o.warmup_steps);
-      set_lr(opt, lr);
+      set_learning_rate(opt, lr);
       std::vector<TopologySample> batch;
       for (int64_t k = b * o.batch; k < std::min<int64_t>((b + 1) * o.batch, train.size()); ++k)
         batch.push_back(topology_sample(train[order[static_cast<size_t>(k)]]));
@@ -304,7 +245,7 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
                              {"val", scores_summary(v)}}}};
       nn::save_topology_net(net, o.out, meta.dump());
     }
-    save_checkpoint(ckpt_path, net, opt, st);
+    save_checkpoint(ckpt_path, kCheckpointFormat, nn::topology_net_options_to_json(net->options), *net, opt, st);
     const double epoch_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count();
     run_seconds += epoch_s;
     log.row({static_cast<double>(epoch), static_cast<double>(st.step), lr, sum_loss / seen,

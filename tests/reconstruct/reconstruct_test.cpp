@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "seamnet/eval/stitch_metrics.h"
+#include "seamnet/reconstruct/stitch_writer.h"
 #include "test_patterns.h"
 
 namespace seamnet {
@@ -130,6 +131,35 @@ TEST(Reconstruct, OverlapsResolvedByConfidence) {
   auto res = reconstruct_seams(p, bs, {make(1, 0.7f), make(2, 0.95f)});
   ASSERT_EQ(res.seams.size(), 1u);
   EXPECT_EQ(res.seams[0].panel_b, 2);
+}
+
+TEST(Reconstruct, SmallEndOverlapsAreTrimmedSoStitchesCanBeWritten) {
+  // A's bottom edge [0, 10] goes to B and [9.5, 20] (over the corner) to C: the 0.5 cm overlap is
+  // trimmed off the less confident seam and apply_seams accepts the result.
+  Pattern p;
+  p.panels = {rect("A", 0, 0, 10, 10), rect("B", 0, -12, 10, 10), rect("C", 12, 0, 10, 10)};
+  auto bs = make_boundaries(p);
+  auto make = [&](int other, double from, double to, float prob) {
+    PairEvidence ev;
+    ev.panel_a = 0;
+    ev.panel_b = other;
+    ev.a.position_cm = uniform_positions(40, 400);
+    ev.b.position_cm = uniform_positions(40, 400);
+    ev.a.prob.assign(400, 0.0f);
+    ev.b.prob.assign(400, 0.0f);
+    for (int i = 0; i < 400; ++i) {
+      const double x = ev.a.position_cm[i];
+      if (x >= from && x <= to) ev.a.prob[i] = prob;
+    }
+    for (int i = 200; i < 300; ++i) ev.b.prob[i] = prob;
+    return ev;
+  };
+  ReconstructOptions o;
+  o.snap_corner_cm = 0;  // keep the overlap where it was drawn
+  auto res = reconstruct_seams(p, bs, {make(1, 0.0, 10.0, 0.9f), make(2, 9.5, 20.0, 0.8f)}, o);
+  ASSERT_EQ(res.seams.size(), 2u);
+  EXPECT_LE(interval_overlap(res.seams[0].a, res.seams[1].a, 40.0), 1e-9);
+  EXPECT_NO_THROW(apply_seams(p, res.seams));
 }
 
 TEST(Reconstruct, CornersAndVertexTurns) {

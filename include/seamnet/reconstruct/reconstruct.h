@@ -47,7 +47,6 @@ struct ReconstructOptions {
   double snap_corner_cm = 1.5;
   double corner_turn_deg = 20.0;
   double cluster_gap_cm = 3.0;
-  double overlap_tol_cm = 0.5;
   /// A pair whose sewn lengths differ by more than this factor is reported as suspicious.
   double max_gathering = 3.0;
 };

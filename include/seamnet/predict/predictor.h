@@ -1,0 +1,72 @@
+#pragma once
+/// The whole pipeline for one pattern (paper Fig. 2): canonical boundaries and rasters → stage 1
+/// (labels, connectivity) → candidate graph → stage 2 (seam maps) → reconstruction (seams).
+///
+///  1. build_garment_input with the raster/canonical options stored in the model (no targets).
+///  2. TopologyNet on the full graph: label probabilities p_i, connection probabilities c_ij.
+///  3. Candidate ordered pairs: (i, j) and (j, i) for every i < j with c_ij ≥ the connectivity
+///     threshold (the model's THR from validation unless overridden), and every self pair (i, i).
+///  4. SeamNet with p_i as the semantics: one map per candidate pair on panel i's boundary.
+///  5. Evidence per unordered pair: the map of (a, b) read at a's S boundary samples, the map of
+///     (b, a) at b's, at the samples' stored-loop positions (reconstruct.h); c_ab as the pair
+///     probability. reconstruct_seams turns it into seams.
+/// Nothing but the panels' geometry is read: names, stitches, labels and placement of the input
+/// never reach the networks (build_garment_input enforces it).
+
+#include <string>
+#include <vector>
+
+#include "seamnet/nn/seam_net.h"
+#include "seamnet/nn/topology_net.h"
+#include "seamnet/raster/garment_input.h"
+#include "seamnet/reconstruct/reconstruct.h"
+
+namespace seamnet {
+
+struct PredictorOptions {
+  std::string topology_model = "models/topology.pt";
+  std::string seam_model = "models/seam.pt";
+  /// < 0: the threshold stored in the topology model (best validation E-F1).
+  double connectivity_threshold = -1;
+  /// Candidate self pairs (darts) for every panel.
+  bool self_pairs = true;
+  /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
+  /// to CAD exports that come as dense polylines).
+  double resample_cm = 0;
+  ReconstructOptions reconstruct;
+};
+
+struct Prediction {
+  std::vector<int> labels;                        ///< #N argmax labels
+  std::vector<double> label_confidence;           ///< #N their probabilities
+  std::vector<std::vector<double>> connectivity;  ///< #N × #N
+  std::vector<std::pair<int, int>> candidate_pairs;  ///< unordered, a ≤ b
+  std::vector<Seam> seams;
+  std::vector<std::string> warnings;
+  double connectivity_threshold = 0.5;
+};
+
+/// The GarmentInputOptions encoded in a model's metadata (the cache header's options JSON).
+raster::GarmentInputOptions input_options_from_json(const std::string& json);
+
+class Predictor {
+ public:
+  /// Loads both models. Throws seamnet::Error naming the file when one is missing or invalid.
+  explicit Predictor(const PredictorOptions& options);
+  /// Predicts the seams of `pattern` (its stitches, if any, are ignored).
+  Prediction predict(const Pattern& pattern) const;
+  const PredictorOptions& options() const { return options_; }
+  /// "topology.pt + seam.pt" for the output's provenance field.
+  std::string description() const;
+
+ private:
+  PredictorOptions options_;
+  // Inference does not change the nets (eval mode, no gradients), but LibTorch's forward is not
+  // const; predict may run concurrently from several threads.
+  mutable nn::TopologyNet topology_{nullptr};
+  mutable nn::SeamNet seam_{nullptr};
+  raster::GarmentInputOptions topology_input_, seam_input_;
+  double threshold_ = 0.5;
+};
+
+}  // namespace seamnet

@@ -1,0 +1,96 @@
+#pragma once
+/// Training and evaluation of the stage-2 seam network (paper §4.4) on a dataset cache.
+///
+/// Candidate pairs of a garment (seam_sample): every ordered pair with a ground-truth seam (self
+/// pairs included), plus sampled false pairs — round(false_pair_ratio · #GT unordered pairs)
+/// unordered pairs of different panels without a seam (both orders) and up to `false_self_pairs`
+/// self pairs (a, a) of panels without a self seam — so that the network learns to leave maps of
+/// pairs that are not sewn empty (at inference the graph comes from stage 1 and contains some).
+/// Semantics: the ground-truth one-hot labels in training (uniform for unknown labels), or given
+/// probabilities (stage-1 predictions) in evaluation.
+///
+/// Two phases in one run (§4.4): `pretrain_epochs` of pairwise training (SeamNet::forward_pairwise,
+/// the loss on the initial maps I0 only; no GNN), then `epochs` of end-to-end fine-tuning
+/// (SeamNet::forward, seam_loss on I0 and the final maps). Each phase has its own cosine schedule.
+/// After every epoch: validation (SeamMetrics on the val garments with their GT pairs and seeded
+/// false pairs; I0 during pre-training), a CSV row, the resume checkpoint `<out>.ckpt`, and the
+/// model to `<out>` when the fine-tuning validation score (arc Dice − overlap ratio) improved
+/// (pre-training epochs never overwrite `<out>`: their maps are not the final ones).
+/// Seeds as in topology_train.h: from (seed, epoch), so resuming at an epoch boundary continues the
+/// same run.
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "seamnet/eval/seam_metrics.h"
+#include "seamnet/nn/seam_net.h"
+#include "seamnet/raster/dataset.h"
+
+namespace seamnet::train {
+
+struct SeamSampleOptions {
+  double false_pair_ratio = 0.5;
+  int false_self_pairs = 2;
+};
+
+/// The seam network's view of one cached garment, its candidate pairs and their targets.
+struct SeamSample {
+  nn::SeamGarmentTensors inputs;  ///< images [N, 5, R, R] (raster::kStage2Channels), …, pairs [P, 2]
+  torch::Tensor targets;          ///< [P, R, R] float {0, 1}
+  std::vector<uint8_t> has_truth; ///< #P: 1 for a GT pair
+  std::vector<int> seam_index;    ///< #P: index into garment.seams, −1 for a false pair
+};
+
+/// rng == nullptr: GT pairs only. semantics undefined: GT one-hot.
+SeamSample seam_sample(const raster::CachedGarment& garment, std::mt19937* rng,
+                       const SeamSampleOptions& options = {}, const torch::Tensor& semantics = {});
+
+/// Pixel index (row·R + col) of every boundary sample of panel i: the pixel under the sample's
+/// image position, or the nearest boundary pixel of its 3 × 3 neighbourhood.
+std::vector<int> sample_pixels(const raster::CachedGarment& garment, int panel);
+
+/// Observations (eval/seam_metrics.h) of one garment's maps: probs [P, R, R].
+std::vector<SeamMapObservation> observe_maps(const raster::CachedGarment& garment, const SeamSample& sample,
+                                             const torch::Tensor& probs);
+
+struct SeamTrainOptions {
+  std::string train_cache, val_cache, out;
+  nn::SeamNetOptions net;
+  nn::SeamLossOptions loss;
+  SeamSampleOptions sampling;
+  int pretrain_epochs = 1, epochs = 3;
+  int batch = 2;
+  double lr = 1e-3, lr_min_ratio = 0.01, weight_decay = 0.01, clip = 1.0;
+  int64_t warmup_steps = 50;
+  uint64_t seed = 1;
+  int threads = 2;
+  bool resume = false;
+  int64_t train_limit = 0, val_limit = 0;
+  /// > 0: an epoch is this many garments drawn without replacement (seeded per epoch) instead of
+  /// the whole training set, so that validation, checkpoints and resume points come often on a CPU.
+  int64_t epoch_size = 0;
+  double max_minutes = 0;
+  bool progress = true;
+};
+
+struct SeamTrainResult {
+  int epochs_done = 0, best_epoch = 0;
+  double best_score = -1;
+  SeamMetrics::Scores best;
+  double seconds = 0;
+};
+
+SeamTrainResult train_seam(const SeamTrainOptions& options);
+
+/// Scores the net on garments (eval mode, no gradients). pairwise: the initial maps I0 of
+/// forward_pairwise (pre-training) instead of the full forward. false_pairs: add seeded false
+/// candidate pairs (sampling options) so the empty rate is measured.
+SeamMetrics::Scores evaluate_seam(nn::SeamNet& net, const std::vector<raster::CachedGarment>& garments,
+                                  bool pairwise = false, bool false_pairs = true,
+                                  const SeamSampleOptions& sampling = {}, bool progress = false);
+
+}  // namespace seamnet::train

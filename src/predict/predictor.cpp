@@ -1,0 +1,216 @@
+#include "seamnet/predict/predictor.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <numeric>
+
+#include "seamnet/core/error.h"
+#include "seamnet/reconstruct/stitch_writer.h"
+#include "seamnet/seams/seam.h"
+
+namespace seamnet {
+
+using nlohmann::json;
+
+raster::GarmentInputOptions input_options_from_json(const std::string& text) {
+  raster::GarmentInputOptions o;
+  o.targets = false;
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw Error(std::string("model metadata: not valid JSON: ") + e.what());
+  }
+  const json& r = j.contains("raster") && j["raster"].contains("raster") ? j["raster"] : j;
+  SEAMNET_CHECK(r.contains("raster"), "model metadata: no raster options (was the model trained by seamnet train?)");
+  try {
+    const json& ras = r["raster"];
+    o.raster.res_px = ras.value("res_px", o.raster.res_px);
+    o.raster.fill = ras.value("fill", o.raster.fill);
+    o.raster.samples = ras.value("samples", o.raster.samples);
+    o.raster.flatten_tol_px = ras.value("flatten_tol_px", o.raster.flatten_tol_px);
+    if (r.contains("canon")) {
+      const json& c = r["canon"];
+      o.canon.corner_deg = c.value("corner_deg", o.canon.corner_deg);
+      o.canon.merge_tol_cm = c.value("merge_tol_cm", o.canon.merge_tol_cm);
+      o.canon.control_grid_cm = c.value("control_grid_cm", o.canon.control_grid_cm);
+      o.canon.resample_spacing_cm = c.value("resample_spacing_cm", o.canon.resample_spacing_cm);
+    }
+    if (r.contains("similarity")) {
+      const json& s = r["similarity"];
+      o.similarity.tau_l_cm = s.value("tau_l_cm", o.similarity.tau_l_cm);
+      o.similarity.w_length = s.value("w_length", o.similarity.w_length);
+      o.similarity.w_straightness = s.value("w_straightness", o.similarity.w_straightness);
+      o.similarity.w_turning = s.value("w_turning", o.similarity.w_turning);
+    }
+  } catch (const json::exception& e) {
+    throw Error(std::string("model metadata: bad raster options: ") + e.what());
+  }
+  return o;
+}
+
+namespace {
+
+bool same_raster(const raster::GarmentInputOptions& a, const raster::GarmentInputOptions& b) {
+  return a.raster.res_px == b.raster.res_px && a.raster.fill == b.raster.fill && a.raster.samples == b.raster.samples &&
+         a.raster.flatten_tol_px == b.raster.flatten_tol_px && a.canon.corner_deg == b.canon.corner_deg &&
+         a.canon.resample_spacing_cm == b.canon.resample_spacing_cm;
+}
+
+// Images [N, C, R, R] of the given channels, descriptors [N, 5].
+std::pair<torch::Tensor, torch::Tensor> panel_tensors(const raster::GarmentInput& in, const int* channels, int count,
+                                                      const raster::RasterOptions& ro) {
+  const int64_t n = in.panel_count(), r = ro.res_px, plane = r * r;
+  torch::Tensor images = torch::empty({n, count, r, r});
+  torch::Tensor desc = torch::empty({n, raster::kNumDescriptors});
+  for (int64_t i = 0; i < n; ++i) {
+    const auto& pr = in.panels[i].raster;
+    for (int c = 0; c < count; ++c)
+      std::copy_n(pr.channels.data() + channels[c] * plane, plane, images.data_ptr<float>() + (i * count + c) * plane);
+    const auto d = raster::normalised_descriptors(pr.descriptors, ro);
+    std::copy(d.begin(), d.end(), desc.data_ptr<float>() + i * raster::kNumDescriptors);
+  }
+  return {images, desc};
+}
+
+// The map of one ordered pair read at panel a's samples, sorted by stored-loop position.
+BoundaryEvidence read_evidence(const raster::PanelRaster& r, const float* map) {
+  std::vector<size_t> order(r.samples.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](size_t x, size_t y) { return r.samples[x].stored_cm < r.samples[y].stored_cm; });
+  BoundaryEvidence e;
+  for (size_t k : order) {
+    e.position_cm.push_back(r.samples[k].stored_cm);
+    e.prob.push_back(map[r.samples[k].pixel]);
+  }
+  return e;
+}
+
+}  // namespace
+
+Predictor::Predictor(const PredictorOptions& options) : options_(options) {
+  for (const std::string& f : {options.topology_model, options.seam_model})
+    SEAMNET_CHECK(std::filesystem::exists(f), f << ": model file not found (see models/MODEL_CARD.md, or pass --models DIR)");
+  std::string meta;
+  topology_ = nn::load_topology_net(options.topology_model, &meta);
+  topology_->eval();
+  topology_input_ = input_options_from_json(meta);
+  const json m = json::parse(meta);
+  threshold_ = options.connectivity_threshold >= 0 ? options.connectivity_threshold
+                                                   : m.value("connectivity_threshold", 0.5);
+  seam_ = nn::load_seam_net(options.seam_model, &meta);
+  seam_->eval();
+  seam_input_ = input_options_from_json(meta);
+  for (auto* o : {&topology_input_, &seam_input_})
+    if (options.resample_cm > 0) o->canon.resample_spacing_cm = options.resample_cm;
+}
+
+std::string Predictor::description() const {
+  return std::filesystem::path(options_.topology_model).filename().string() + " + " +
+         std::filesystem::path(options_.seam_model).filename().string();
+}
+
+Prediction Predictor::predict(const Pattern& pattern) const {
+  torch::NoGradGuard no_grad;
+  Prediction out;
+  out.connectivity_threshold = threshold_;
+  const raster::GarmentInput in1 = raster::build_garment_input(pattern, topology_input_);
+  const raster::GarmentInput in2 =
+      same_raster(topology_input_, seam_input_) ? in1 : raster::build_garment_input(pattern, seam_input_);
+  const int64_t n = in1.panel_count();
+
+  // Stage 1.
+  auto [images1, desc1] = panel_tensors(in1, raster::kStage1Channels.data(),
+                                        static_cast<int>(raster::kStage1Channels.size()), topology_input_.raster);
+  torch::Tensor pairs1 = torch::empty({n, n, features::kNumPairFeatures});
+  for (int64_t i = 0; i < n; ++i)
+    for (int64_t j = 0; j < n; ++j) {
+      const auto& f = in1.pair(static_cast<int>(i), static_cast<int>(j));
+      const float v[4] = {f.cos_theta, f.sin_theta, f.consistency, f.similarity};
+      std::copy(v, v + 4, pairs1.data_ptr<float>() + (i * n + j) * 4);
+    }
+  const nn::TopologyOutput t = topology_->forward(images1, desc1, pairs1);
+  const torch::Tensor label_probs = torch::softmax(t.label_logits, 1);
+  const torch::Tensor conn = torch::sigmoid(t.conn_logits);
+  out.connectivity.assign(static_cast<size_t>(n), std::vector<double>(static_cast<size_t>(n), 0.0));
+  for (int64_t i = 0; i < n; ++i) {
+    const int64_t best = label_probs[i].argmax().item<int64_t>();
+    out.labels.push_back(static_cast<int>(best));
+    out.label_confidence.push_back(label_probs[i][best].item<double>());
+    for (int64_t j = 0; j < n; ++j) out.connectivity[i][j] = i == j ? 0.0 : conn[i][j].item<double>();
+  }
+
+  // Candidate graph.
+  std::vector<std::pair<int, int>> ordered;
+  for (int a = 0; a < n; ++a) {
+    if (options_.self_pairs) {
+      ordered.emplace_back(a, a);
+      out.candidate_pairs.emplace_back(a, a);
+    }
+    for (int b = a + 1; b < n; ++b)
+      if (out.connectivity[a][b] >= threshold_) {
+        ordered.emplace_back(a, b);
+        ordered.emplace_back(b, a);
+        out.candidate_pairs.emplace_back(a, b);
+      }
+  }
+  std::vector<Boundary> boundaries = make_boundaries(pattern);
+  if (ordered.empty()) return out;
+
+  // Stage 2.
+  auto [images2, desc2] = panel_tensors(in2, raster::kStage2Channels.data(),
+                                        static_cast<int>(raster::kStage2Channels.size()), seam_input_.raster);
+  torch::Tensor pt = torch::empty({static_cast<int64_t>(ordered.size()), 2}, torch::kInt64);
+  for (size_t k = 0; k < ordered.size(); ++k) {
+    pt[k][0] = ordered[k].first;
+    pt[k][1] = ordered[k].second;
+  }
+  const torch::Tensor boundary = images2.select(1, 1).contiguous();
+  const torch::Tensor maps = seam_->predict(images2, desc2, label_probs, boundary, pt).contiguous();
+  const int64_t plane = maps.size(1) * maps.size(2);
+  const float* mp = maps.data_ptr<float>();
+
+  std::vector<PairEvidence> evidence;
+  for (size_t k = 0; k < ordered.size(); ++k) {
+    const auto [a, b] = ordered[k];
+    if (a > b) continue;
+    PairEvidence e;
+    e.panel_a = a;
+    e.panel_b = b;
+    e.pair_probability = a == b ? 1.0 : out.connectivity[a][b];
+    e.a = read_evidence(in2.panels[a].raster, mp + k * plane);
+    if (a != b) {
+      const size_t rev = static_cast<size_t>(
+          std::find(ordered.begin(), ordered.end(), std::make_pair(b, a)) - ordered.begin());
+      e.b = read_evidence(in2.panels[b].raster, mp + rev * plane);
+    }
+    evidence.push_back(std::move(e));
+  }
+  ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
+  out.warnings = std::move(rec.warnings);
+  // The stitch writer must accept the seams. Should two still share an edge after vertex
+  // snapping, keep them greedily by confidence and report what was dropped.
+  try {
+    apply_seams(pattern, rec.seams);
+    out.seams = std::move(rec.seams);
+  } catch (const Error&) {
+    std::stable_sort(rec.seams.begin(), rec.seams.end(),
+                     [](const Seam& x, const Seam& y) { return x.confidence > y.confidence; });
+    for (const Seam& s : rec.seams) {
+      out.seams.push_back(s);
+      try {
+        apply_seams(pattern, out.seams);
+      } catch (const Error&) {
+        out.seams.pop_back();
+        out.warnings.push_back("dropped a seam between panels '" + pattern.panels[s.panel_a].name + "' and '" +
+                               pattern.panels[s.panel_b].name + "' that shared an edge with a more confident one");
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace seamnet

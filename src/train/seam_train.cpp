@@ -1,0 +1,342 @@
+#include "seamnet/train/seam_train.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include "seamnet/core/error.h"
+#include "seamnet/core/file_util.h"
+#include "seamnet/nn/runtime.h"
+#include "seamnet/train/checkpoint.h"
+#include "seamnet/train/progress.h"
+#include "seamnet/train/topology_train.h"
+
+namespace seamnet::train {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// --- data ----------------------------------------------------------------------------------------
+
+namespace {
+
+bool bit(const std::vector<uint8_t>& bits, size_t i) { return (bits[i >> 3] >> (i & 7)) & 1; }
+
+}  // namespace
+
+std::vector<int> sample_pixels(const raster::CachedGarment& g, int panel) {
+  const raster::CachedPanel& p = g.panels.at(panel);
+  const int r = g.res_px;
+  std::vector<int> out(p.sample_xy.size() / 2);
+  for (size_t k = 0; k < out.size(); ++k) {
+    const int col = std::clamp(static_cast<int>(std::floor(p.sample_xy[2 * k])), 0, r - 1);
+    const int row = std::clamp(static_cast<int>(std::floor(p.sample_xy[2 * k + 1])), 0, r - 1);
+    int best = row * r + col;
+    if (!bit(p.boundary_bits, static_cast<size_t>(best))) {
+      double best_d = 1e9;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = row + dr, cc = col + dc;
+          if (rr < 0 || cc < 0 || rr >= r || cc >= r || !bit(p.boundary_bits, static_cast<size_t>(rr * r + cc))) continue;
+          const double dx = cc + 0.5 - p.sample_xy[2 * k], dy = rr + 0.5 - p.sample_xy[2 * k + 1];
+          if (dx * dx + dy * dy < best_d) {
+            best_d = dx * dx + dy * dy;
+            best = rr * r + cc;
+          }
+        }
+    }
+    out[k] = best;
+  }
+  return out;
+}
+
+SeamSample seam_sample(const raster::CachedGarment& g, std::mt19937* rng, const SeamSampleOptions& o,
+                       const torch::Tensor& semantics) {
+  const int64_t n = g.panel_count(), r = g.res_px, plane = r * r;
+  const int64_t nc = static_cast<int64_t>(raster::kStage2Channels.size());
+  SeamSample s;
+  torch::Tensor images = torch::empty({n, nc, r, r});
+  torch::Tensor desc = torch::empty({n, raster::kNumDescriptors});
+  std::vector<float> all(static_cast<size_t>(raster::kNumChannels * plane));
+  for (int64_t i = 0; i < n; ++i) {
+    g.decode_channels(static_cast<int>(i), all.data());
+    for (int64_t c = 0; c < nc; ++c)
+      std::copy_n(all.data() + raster::kStage2Channels[c] * plane, plane, images.data_ptr<float>() + (i * nc + c) * plane);
+    const auto d = g.network_descriptors(static_cast<int>(i));
+    std::copy(d.begin(), d.end(), desc.data_ptr<float>() + i * raster::kNumDescriptors);
+  }
+  torch::Tensor sem = semantics;
+  if (!sem.defined()) {
+    sem = torch::full({n, 12}, 1.0f / 12);
+    for (int64_t i = 0; i < n; ++i)
+      if (g.panels[i].label >= 0) {
+        sem[i].zero_();
+        sem[i][g.panels[i].label] = 1.0f;
+      }
+  }
+  // Candidate pairs: GT pairs, closed under reversal, then false ones.
+  std::vector<std::pair<int, int>> pairs;
+  std::set<std::pair<int, int>> listed;
+  std::vector<int> index;
+  for (size_t k = 0; k < g.seams.size(); ++k) {
+    const auto p = std::make_pair(static_cast<int>(g.seams[k].panel), static_cast<int>(g.seams[k].partner));
+    if (listed.insert(p).second) {
+      pairs.push_back(p);
+      index.push_back(static_cast<int>(k));
+    }
+  }
+  // The cache lists every GT seam from both sides; should one side be missing, the reverse pair
+  // is added as a candidate without a seam (the forward pass needs the list closed).
+  for (size_t k = 0, m = pairs.size(); k < m; ++k) {
+    const auto rev = std::make_pair(pairs[k].second, pairs[k].first);
+    if (listed.insert(rev).second) {
+      pairs.push_back(rev);
+      index.push_back(-1);
+    }
+  }
+  if (rng) {
+    std::vector<std::pair<int, int>> free_pairs;
+    std::vector<int> free_self;
+    for (int a = 0; a < n; ++a) {
+      if (!listed.count({a, a})) free_self.push_back(a);
+      for (int b = a + 1; b < n; ++b)
+        if (!listed.count({a, b})) free_pairs.emplace_back(a, b);
+    }
+    int64_t gt_unordered = 0;
+    for (const auto& p : pairs) gt_unordered += p.first <= p.second;
+    const size_t want = static_cast<size_t>(std::llround(o.false_pair_ratio * gt_unordered));
+    std::shuffle(free_pairs.begin(), free_pairs.end(), *rng);
+    for (size_t k = 0; k < std::min(want, free_pairs.size()); ++k) {
+      pairs.push_back(free_pairs[k]);
+      pairs.emplace_back(free_pairs[k].second, free_pairs[k].first);
+      index.push_back(-1);
+      index.push_back(-1);
+    }
+    std::shuffle(free_self.begin(), free_self.end(), *rng);
+    for (size_t k = 0; k < std::min<size_t>(static_cast<size_t>(std::max(0, o.false_self_pairs)), free_self.size()); ++k) {
+      pairs.emplace_back(free_self[k], free_self[k]);
+      index.push_back(-1);
+    }
+  }
+  const int64_t p = static_cast<int64_t>(pairs.size());
+  torch::Tensor pt = torch::empty({p, 2}, torch::kInt64);
+  torch::Tensor targets = torch::zeros({p, r, r});
+  for (int64_t k = 0; k < p; ++k) {
+    pt[k][0] = pairs[k].first;
+    pt[k][1] = pairs[k].second;
+    if (index[k] >= 0) {
+      const std::vector<float> img = g.decode_seam_image(index[k]);
+      std::copy(img.begin(), img.end(), targets.data_ptr<float>() + k * plane);
+    }
+  }
+  s.inputs = {images, desc, sem, images.select(1, 1).contiguous(), pt};
+  s.targets = targets;
+  s.seam_index = index;
+  s.has_truth.resize(static_cast<size_t>(p));
+  for (int64_t k = 0; k < p; ++k) s.has_truth[k] = index[k] >= 0 ? 1 : 0;
+  return s;
+}
+
+std::vector<SeamMapObservation> observe_maps(const raster::CachedGarment& g, const SeamSample& s,
+                                             const torch::Tensor& probs) {
+  const int64_t p = probs.size(0), r = g.res_px;
+  const torch::Tensor pr = probs.contiguous();
+  const float* pp = pr.data_ptr<float>();
+  const torch::Tensor tg = s.targets.contiguous();
+  const float* tp = tg.data_ptr<float>();
+  std::vector<std::vector<int>> pixels(static_cast<size_t>(g.panel_count()));
+  std::vector<SeamMapObservation> out;
+  for (int64_t k = 0; k < p; ++k) {
+    const int a = static_cast<int>(s.inputs.pairs[k][0].item<int64_t>());
+    const raster::CachedPanel& panel = g.panels[a];
+    if (pixels[a].empty()) pixels[a] = sample_pixels(g, a);
+    SeamMapObservation o;
+    o.panel = a;
+    o.partner = static_cast<int>(s.inputs.pairs[k][1].item<int64_t>());
+    o.has_truth = s.has_truth[k] != 0;
+    const float* map = pp + k * r * r;
+    const float* truth = tp + k * r * r;
+    for (int64_t x = 0; x < r * r; ++x)
+      if (bit(panel.boundary_bits, static_cast<size_t>(x))) {
+        o.pixel_prob.push_back(map[x]);
+        o.pixel_truth.push_back(truth[x] > 0.5f);
+      }
+    const std::vector<float> st = s.seam_index[k] >= 0 ? g.decode_seam_samples(s.seam_index[k])
+                                                       : std::vector<float>(pixels[a].size(), 0.0f);
+    for (size_t j = 0; j < pixels[a].size(); ++j) {
+      o.sample_prob.push_back(map[pixels[a][j]]);
+      o.sample_truth.push_back(st[j] > 0.5f);
+    }
+    o.loop_length_cm = panel.descriptors[0];  // raw descriptor 0: perimeter (cm)
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+// --- evaluation ----------------------------------------------------------------------------------
+
+SeamMetrics::Scores evaluate_seam(nn::SeamNet& net, const std::vector<raster::CachedGarment>& garments,
+                                  bool pairwise, bool false_pairs, const SeamSampleOptions& sampling,
+                                  bool progress) {
+  torch::NoGradGuard no_grad;
+  const bool was_training = net->is_training();
+  net->eval();
+  SeamMetrics metrics;
+  std::mt19937 rng(12345);  // fixed: every evaluation sees the same false pairs
+  ProgressBar bar("eval", static_cast<int64_t>(garments.size()), "garments", progress);
+  for (size_t k = 0; k < garments.size(); ++k) {
+    const SeamSample s = seam_sample(garments[k], false_pairs ? &rng : nullptr, sampling);
+    const auto& in = s.inputs;
+    torch::Tensor probs =
+        pairwise ? torch::sigmoid(net->forward_pairwise(in.images, in.descriptors, in.semantics, in.boundary, in.pairs))
+                 : net->predict(in.images, in.descriptors, in.semantics, in.boundary, in.pairs);
+    metrics.add_garment(observe_maps(garments[k], s, probs));
+    bar.update(static_cast<int64_t>(k + 1));
+  }
+  bar.finish();
+  if (was_training) net->train();
+  return metrics.compute();
+}
+
+// --- training ------------------------------------------------------------------------------------
+
+namespace {
+
+constexpr const char* kCheckpointFormat = "seamnet.seam_train.checkpoint";
+
+double val_score(const SeamMetrics::Scores& s) { return s.arc_dice - s.overlap_ratio; }
+
+}  // namespace
+
+SeamTrainResult train_seam(const SeamTrainOptions& o) {
+  SEAMNET_CHECK(o.batch >= 1 && o.epochs >= 1 && o.pretrain_epochs >= 0,
+                "train seam: batch and epochs must be ≥ 1, pretrain epochs ≥ 0");
+  SEAMNET_CHECK(!o.out.empty(), "train seam: no output path");
+  nn::set_num_threads(o.threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string ckpt_path = o.out + ".ckpt", log_path = o.out + ".csv";
+  if (!fs::path(o.out).parent_path().empty()) fs::create_directories(fs::path(o.out).parent_path());
+  if (o.progress) std::cerr << "loading " << o.train_cache << " and " << o.val_cache << "\n";
+  const auto train = load_cache(o.train_cache, o.train_limit);
+  const auto val = load_cache(o.val_cache, o.val_limit);
+  SEAMNET_CHECK(!train.empty(), o.train_cache << ": no garments");
+  SEAMNET_CHECK(!val.empty(), o.val_cache << ": no garments");
+  const std::string raster_options = raster::CacheReader(o.train_cache).header().options_json;
+
+  torch::manual_seed(o.seed);
+  nn::SeamNet net(o.net);
+  torch::optim::AdamW opt(net->parameters(), torch::optim::AdamWOptions(o.lr).weight_decay(o.weight_decay));
+  TrainState st;
+  if (o.resume && fs::exists(ckpt_path)) {
+    st = load_checkpoint(ckpt_path, kCheckpointFormat, nn::seam_net_options_to_json(net->options), *net, opt);
+    if (o.progress) std::cerr << "resuming after epoch " << st.epoch << " (step " << st.step << ")\n";
+  }
+  CsvLog log(log_path,
+             {"epoch", "phase", "step", "lr", "train_loss", "val_pixel_dice", "val_arc_dice", "val_rle",
+              "val_overlap", "val_empty_rate", "seconds"},
+             o.resume && st.epoch > 0);
+
+  const int64_t epoch_garments = o.epoch_size > 0 ? std::min<int64_t>(o.epoch_size, train.size())
+                                                  : static_cast<int64_t>(train.size());
+  const int64_t steps_per_epoch = (epoch_garments + o.batch - 1) / o.batch;
+  const int total_epochs = o.pretrain_epochs + o.epochs;
+  SeamTrainResult result;
+  double run_seconds = 0;
+  for (int64_t epoch = st.epoch + 1; epoch <= total_epochs; ++epoch) {
+    const bool pretrain = epoch <= o.pretrain_epochs;
+    const int64_t phase_epoch = pretrain ? epoch - 1 : epoch - 1 - o.pretrain_epochs;
+    const int64_t phase_total = (pretrain ? o.pretrain_epochs : o.epochs) * steps_per_epoch;
+    const auto e0 = std::chrono::steady_clock::now();
+    std::mt19937 rng(static_cast<uint32_t>(o.seed * 1000003ULL + static_cast<uint64_t>(epoch)));
+    torch::manual_seed(o.seed * 7919ULL + static_cast<uint64_t>(epoch));
+    std::vector<size_t> order(train.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    order.resize(static_cast<size_t>(epoch_garments));
+    net->train();
+    double sum_loss = 0, lr = o.lr;
+    int64_t seen = 0;
+    std::ostringstream prefix;
+    prefix << (pretrain ? "pretrain " : "finetune ") << epoch << "/" << total_epochs;
+    ProgressBar bar(prefix.str(), epoch_garments, "garments", o.progress);
+    for (int64_t b = 0; b < steps_per_epoch; ++b) {
+      lr = cosine_lr(o.lr, o.lr * o.lr_min_ratio, phase_epoch * steps_per_epoch + b, phase_total, o.warmup_steps);
+      set_learning_rate(opt, lr);
+      std::vector<SeamSample> batch;
+      std::vector<nn::SeamGarmentTensors> inputs;
+      for (int64_t k = b * o.batch; k < std::min<int64_t>((b + 1) * o.batch, epoch_garments); ++k) {
+        batch.push_back(seam_sample(train[order[static_cast<size_t>(k)]], &rng, o.sampling));
+        inputs.push_back(batch.back().inputs);
+      }
+      torch::Tensor loss = torch::zeros({});
+      if (pretrain) {
+        for (const auto& s : batch) {
+          const auto& in = s.inputs;
+          const torch::Tensor z = net->forward_pairwise(in.images, in.descriptors, in.semantics, in.boundary, in.pairs);
+          loss = loss + nn::seam_map_loss(z, s.targets, in.boundary, in.pairs, o.loss).total;
+        }
+      } else {
+        const std::vector<nn::SeamOutput> outs = net->forward_batch(inputs);
+        for (size_t k = 0; k < batch.size(); ++k)
+          loss = loss + nn::seam_loss(outs[k], batch[k].targets, batch[k].inputs.boundary, batch[k].inputs.pairs, o.loss).total;
+      }
+      loss = loss / static_cast<double>(batch.size());
+      opt.zero_grad();
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(net->parameters(), o.clip);
+      opt.step();
+      ++st.step;
+      sum_loss += loss.item<double>() * batch.size();
+      seen += static_cast<int64_t>(batch.size());
+      std::ostringstream post;
+      post << std::fixed << std::setprecision(4) << "loss " << sum_loss / seen << "  lr " << std::scientific
+           << std::setprecision(1) << lr;
+      bar.update(seen, post.str());
+    }
+    bar.finish();
+    const SeamMetrics::Scores v = evaluate_seam(net, val, pretrain, true, o.sampling, false);
+    st.epoch = epoch;
+    const double score = val_score(v);
+    const bool improved = !pretrain && score > st.best_score;
+    if (improved) {
+      st.best_score = score;
+      st.best_epoch = epoch;
+      json meta{{"raster", json::parse(raster_options)},
+                {"trained", {{"epoch", epoch},
+                             {"pretrain_epochs", o.pretrain_epochs},
+                             {"seed", o.seed},
+                             {"train_garments", train.size()},
+                             {"val_garments", val.size()},
+                             {"val", seam_scores_json(v)}}}};
+      nn::save_seam_net(net, o.out, meta.dump());
+      result.best = v;
+    }
+    save_checkpoint(ckpt_path, kCheckpointFormat, nn::seam_net_options_to_json(net->options), *net, opt, st);
+    const double epoch_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count();
+    run_seconds += epoch_s;
+    log.row({static_cast<double>(epoch), pretrain ? 0.0 : 1.0, static_cast<double>(st.step), lr, sum_loss / seen,
+             v.pixel_dice, v.arc_dice, v.rle, v.overlap_ratio, v.empty_rate, epoch_s});
+    if (o.progress)
+      std::cerr << std::fixed << std::setprecision(4) << "  val PixelDice " << v.pixel_dice << "  ArcDice "
+                << v.arc_dice << "  RLE " << v.rle << "  overlap " << v.overlap_ratio << "  empty "
+                << v.empty_rate << (improved ? "  (best, saved)" : "") << "  " << format_duration(epoch_s) << "\n";
+    result.epochs_done = static_cast<int>(epoch);
+    if (o.max_minutes > 0 && run_seconds > 60 * o.max_minutes) {
+      if (o.progress) std::cerr << "time budget of " << o.max_minutes << " min reached: stopping\n";
+      break;
+    }
+  }
+  result.best_score = st.best_score;
+  result.best_epoch = static_cast<int>(st.best_epoch);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace seamnet::train
