@@ -5,3 +5,4 @@ foreach(src ${SEAMNET_BENCH_SOURCES})
   # Everything links seamnet_nn (which brings seamnet_core): network benchmarks need it.
   target_link_libraries(${name} PRIVATE seamnet_nn benchmark::benchmark)
 endforeach()
+target_compile_definitions(predict_bench PRIVATE SEAMNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,12 +1,14 @@
 // seamnet eval …: evaluation commands. `eval stitches` scores predicted stitches against the
 // ground truth of a folder of GarmentCode patterns.
 #include <iostream>
+#include <memory>
 
 #include "commands.h"
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
 #include "seamnet/eval/stitch_eval.h"
 #include "seamnet/nn/runtime.h"
+#include "seamnet/predict/predictor.h"
 #include "seamnet/train/seam_train.h"
 #include "seamnet/train/topology_train.h"
 
@@ -101,8 +103,22 @@ void register_eval(CLI::App& app) {
   st->add_option("--split", *split, "split file (JSON with train/val id lists); evaluates its --part");
   st->add_option("--part", *split_part, "which part of the split: train or val");
   st->add_option("-j,--threads", opts->threads, "worker threads")->check(CLI::Range(1, 64));
-  st->callback([data, json_out, opts, split, split_part]() {
-    if (!opts->oracle) throw Error("eval stitches: no trained seam model yet; use --oracle");
+  auto models = std::make_shared<std::string>("models");
+  auto resample = std::make_shared<double>(0.0);
+  st->add_option("--models", *models, "folder with topology.pt and seam.pt (without --oracle)")->capture_default_str();
+  st->add_option("--resample-cm", *resample, "resample the boundaries into straight pieces first (robustness)");
+  st->callback([data, json_out, opts, split, split_part, models, resample]() {
+    std::unique_ptr<Predictor> predictor;
+    SeamPredictor fn;
+    if (!opts->oracle) {
+      PredictorOptions po;
+      po.topology_model = *models + "/topology.pt";
+      po.seam_model = *models + "/seam.pt";
+      po.resample_cm = *resample;
+      nn::set_num_threads(1);  // one LibTorch thread per evaluation worker
+      predictor = std::make_unique<Predictor>(po);
+      fn = [&predictor](const Pattern& p, const std::vector<Boundary>&) { return predictor->predict(p).seams; };
+    }
     if (!split->empty()) {
       Json j = Json::parse(read_text_file(*split));
       if (!j.contains(*split_part) || !j[*split_part].is_array())
@@ -111,7 +127,7 @@ void register_eval(CLI::App& app) {
     }
     auto files = list_pattern_files(*data, opts->ids);
     if (files.empty()) throw Error(*data + ": no pattern files found");
-    StitchEvalResult r = evaluate_stitch_predictor(files, nullptr, *opts);
+    StitchEvalResult r = evaluate_stitch_predictor(files, fn, *opts);
     std::cout << format_stitch_scores(r);
     if (!json_out->empty()) write_file_atomic(*json_out, stitch_scores_json(r).dump(2) + "\n");
   });

@@ -101,7 +101,7 @@ void register_predict(CLI::App& app) {
   cmd->add_option("-j,--threads", a->threads, "worker threads")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_option("--format", a->load.format, "input format (json, dxf, svg); default: from the extension");
   cmd->add_option("--size", a->load.size, "DXF: graded size to read (default: the sample size)");
-  cmd->add_flag("-q,--quiet", a->quiet, "no per-file report");
+  cmd->add_flag("-q,--quiet", a->quiet, "no per-file report (the batch summary stays)");
   cmd->callback([a, cmd]() {
     a->want_svg = cmd->count("--svg") > 0;
     a->want_png = cmd->count("--png") > 0;
@@ -165,7 +165,7 @@ void register_predict(CLI::App& app) {
     std::vector<std::thread> pool;
     for (int w = 0; w < workers; ++w) pool.emplace_back(work);
     for (auto& t : pool) t.join();
-    if (!a->quiet) std::cerr << files.size() - failed << " of " << files.size() << " patterns predicted\n";
+    std::cerr << files.size() - failed << " of " << files.size() << " patterns predicted\n";
     if (failed) throw Error(std::to_string(failed.load()) + " of " + std::to_string(files.size()) + " patterns failed");
   });
 }

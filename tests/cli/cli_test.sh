@@ -101,6 +101,35 @@ if has_command train; then
   expect_output eval-bad-model "bad.pt"
   expect_absent eval-bad-model "$TMP/bad.json.out"
 fi
+# predict needs the shipped models (models/ beside the build folder, found by the binary itself).
+if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA/../../models/seam.pt" ]; then
+  check predict-good 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred.json" --svg "$TMP/pred.svg" -j 1
+  expect_output predict-good "seams"
+  grep -q '"stitches"' "$TMP/pred.json" && grep -q '"seamnet"' "$TMP/pred.json" && [ -s "$TMP/pred.svg" ] \
+    && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL predict-good: output incomplete"; }
+  check predict-reads-output 0 "$BIN" info "$TMP/pred.json"
+  check predict-bad 1 "$BIN" predict "$TMP/bad.json" -o "$TMP/pbad.json" --svg "$TMP/pbad.svg"
+  expect_output predict-bad "bad.json"
+  expect_absent predict-bad "$TMP/pbad.json"
+  expect_absent predict-bad-svg "$TMP/pbad.svg"
+  check predict-no-models 1 "$BIN" predict "$DATA/gc/two_panels.json" -o "$TMP/pnm.json" --models "$TMP/nomodels"
+  expect_output predict-no-models "topology.pt"
+  expect_absent predict-no-models "$TMP/pnm.json"
+  check predict-batch 0 "$BIN" predict "$DATA/gc" -o "$TMP/batch" --svg -j 2 -q
+  [ "$(ls "$TMP"/batch/*_stitched.json 2>/dev/null | wc -l)" -eq 2 ] && [ "$(ls "$TMP"/batch/*_stitched.svg 2>/dev/null | wc -l)" -eq 2 ] \
+    && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL predict-batch: expected 2 JSON + 2 SVG"; }
+  # Every real DXF-AAMA/ASTM export of the shared data gets stitches and a picture (skipped without it).
+  SHARED_DXF="$DATA/../../../shared/data/dxf"
+  if [ -d "$SHARED_DXF" ]; then
+    n_dxf=$(ls "$SHARED_DXF" | grep -ci '\.dxf$')
+    check predict-dxf 0 "$BIN" predict "$SHARED_DXF" -o "$TMP/dxf" --svg -j 2 -q
+    expect_output predict-dxf "$n_dxf of $n_dxf patterns predicted"
+    [ "$(ls "$TMP"/dxf/*_stitched.svg | wc -l)" -eq "$n_dxf" ] && pass=$((pass + 1)) \
+      || { fail=$((fail + 1)); echo "FAIL predict-dxf: not every DXF got a picture"; }
+  fi
+  check predict-batch-svg-path 1 "$BIN" predict "$DATA/gc" -o "$TMP/batch2" --svg "$TMP/x.svg"
+  expect_absent predict-batch-svg-path "$TMP/batch2"
+fi
 # No temporary files left next to outputs.
 leftovers=$(find "$TMP" -name '.*.tmp*' | wc -l)
 [ "$leftovers" -eq 0 ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL temporaries left: $leftovers"; }
