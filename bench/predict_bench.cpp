@@ -53,3 +53,5 @@ void BM_Predict(benchmark::State& state) {
 BENCHMARK(BM_Predict)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
+
+BENCHMARK_MAIN();
