@@ -1,6 +1,7 @@
 // End-to-end `seamnet predict` speed with the shipped models: rasterise, stage 1, stage 2,
-// reconstruction, for one pattern (default: a 20-panel garment built from the test fixtures'
-// shapes, or SEAMNET_BENCH_PATTERN). Items are panels. Threads: SEAMNET_BENCH_THREADS (default 2).
+// reconstruction, for one pattern (default: a 20-panel garment of the test fixture's 3 shapes repeated,
+// a dense worst case: near-identical panels make most pairs candidates; SEAMNET_BENCH_PATTERN picks a
+// real pattern). Items are panels. Threads: SEAMNET_BENCH_THREADS (default 2).
 // Models: SEAMNET_MODELS (default <source>/models); the benchmark is skipped when they are absent.
 #include <benchmark/benchmark.h>
 

@@ -65,7 +65,7 @@ void predict_one(const Predictor& predictor, const Args& a, const std::string& i
   r.seams = stitched.seams;
   r.labels = p.labels;
   r.label_confidence = p.label_confidence;
-  r.title = fs::path(in).filename().string() + " — predicted by seamnet";
+  r.title = fs::path(in).filename().string() + " (predicted by seamnet)";
   // Pictures first: a failing render must not leave a JSON behind that looks like success.
   std::vector<std::string> written;
   try {
