@@ -106,10 +106,12 @@ void register_eval(CLI::App& app) {
   auto models = std::make_shared<std::string>("models");
   auto resample = std::make_shared<double>(0.0);
   auto conn_threshold = std::make_shared<double>(-1.0);
+  auto self_min = std::make_shared<double>(PredictorOptions().self_pair_min_confidence);
   st->add_option("--models", *models, "folder with topology.pt and seam.pt (without --oracle)")->capture_default_str();
   st->add_option("--threshold", *conn_threshold, "connectivity threshold of the candidate graph (default: the model's)");
+  st->add_option("--self-min", *self_min, "minimum confidence of a self-pair map (darts)")->capture_default_str();
   st->add_option("--resample-cm", *resample, "resample the boundaries into straight pieces first (robustness)");
-  st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold]() {
+  st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
     if (!opts->oracle) {
@@ -118,6 +120,7 @@ void register_eval(CLI::App& app) {
       po.seam_model = *models + "/seam.pt";
       po.resample_cm = *resample;
       po.connectivity_threshold = *conn_threshold;
+      po.self_pair_min_confidence = *self_min;
       nn::set_num_threads(1);  // one LibTorch thread per evaluation worker
       predictor = std::make_unique<Predictor>(po);
       fn = [&predictor](const Pattern& p, const std::vector<Boundary>&) { return predictor->predict(p).seams; };

@@ -89,6 +89,18 @@ BoundaryEvidence read_evidence(const raster::PanelRaster& r, const float* map) {
   return e;
 }
 
+// Mean probability over the samples at or above ½ (0 when there are none).
+double mean_on_probability(const std::vector<float>& prob) {
+  double sum = 0;
+  int n = 0;
+  for (float p : prob)
+    if (p >= 0.5f) {
+      sum += p;
+      ++n;
+    }
+  return n ? sum / n : 0.0;
+}
+
 }  // namespace
 
 Predictor::Predictor(const PredictorOptions& options) : options_(options) {
@@ -182,6 +194,7 @@ Prediction Predictor::predict(const Pattern& pattern) const {
     e.panel_b = b;
     e.pair_probability = a == b ? 1.0 : out.connectivity[a][b];
     e.a = read_evidence(in2.panels[a].raster, mp + k * plane);
+    if (a == b && mean_on_probability(e.a.prob) < options_.self_pair_min_confidence) continue;
     if (a != b) {
       const size_t rev = static_cast<size_t>(
           std::find(ordered.begin(), ordered.end(), std::make_pair(b, a)) - ordered.begin());

@@ -9,7 +9,8 @@
 ///  4. SeamNet with p_i as the semantics: one map per candidate pair on panel i's boundary.
 ///  5. Evidence per unordered pair: the map of (a, b) read at a's S boundary samples, the map of
 ///     (b, a) at b's, at the samples' stored-loop positions (reconstruct.h); c_ab as the pair
-///     probability. reconstruct_seams turns it into seams.
+///     probability; self pairs only when confident (self_pair_min_confidence). reconstruct_seams
+///     turns it into seams.
 /// Nothing but the panels' geometry is read: names, stitches, labels and placement of the input
 /// never reach the networks (build_garment_input enforces it).
 
@@ -30,6 +31,11 @@ struct PredictorOptions {
   double connectivity_threshold = -1;
   /// Candidate self pairs (darts) for every panel.
   bool self_pairs = true;
+  /// A self pair's map becomes evidence only when the mean probability of its samples at or above
+  /// ½ reaches this. Every panel is a self-pair candidate but few have darts; the seam net lights up
+  /// dart-less panels with middling confidence (measured in docs/RESULTS.md: 0.98 lifts gcd-val
+  /// point F1 from 0.642 to 0.693 at unchanged self-stitch recall). 0 keeps every self map.
+  double self_pair_min_confidence = 0.98;
   /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
   /// to CAD exports that come as dense polylines).
   double resample_cm = 0;
