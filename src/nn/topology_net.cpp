@@ -7,6 +7,7 @@
 
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
+#include "seamnet/nn/archive.h"
 
 namespace seamnet::nn {
 
@@ -306,12 +307,7 @@ void save_topology_net(const TopologyNet& net, const std::string& path, const st
   archive.write(kMetadataKey, c10::IValue(metadata_json));
   // A CUDA-trained net loads anywhere: load_topology_net remaps storages to the CPU.
   net->save(archive);
-  std::string bytes;
-  archive.save_to([&bytes](const void* data, size_t size) -> size_t {
-    bytes.append(static_cast<const char*>(data), size);
-    return size;
-  });
-  write_file_atomic(path, bytes);
+  write_archive_atomic(archive, path);
 }
 
 TopologyNet load_topology_net(const std::string& path, std::string* metadata_json) {
@@ -336,24 +332,7 @@ TopologyNet load_topology_net(const std::string& path, std::string* metadata_jso
   }
   TopologyNet net(topology_net_options_from_json(options_json.toStringRef()));
 
-  // InputArchive::read replaces tensors without comparing shapes: check them ourselves.
-  std::map<std::string, std::vector<int64_t>> expected;
-  for (const auto& p : net->named_parameters()) expected[p.key()] = p.value().sizes().vec();
-  for (const auto& b : net->named_buffers()) expected[b.key()] = b.value().sizes().vec();
-  try {
-    net->load(archive);
-  } catch (const c10::Error& e) {
-    throw Error(path + ": parameters do not match the stored options (" +
-                e.what_without_backtrace() + ")");
-  } catch (const std::exception& e) {
-    throw Error(path + ": parameters do not match the stored options (" + e.what() + ")");
-  }
-  for (const auto& p : net->named_parameters())
-    SEAMNET_CHECK(p.value().sizes().vec() == expected[p.key()],
-                  path << ": parameter " << p.key() << " has the wrong shape");
-  for (const auto& b : net->named_buffers())
-    SEAMNET_CHECK(b.value().sizes().vec() == expected[b.key()],
-                  path << ": buffer " << b.key() << " has the wrong shape");
+  load_module_checked(*net, archive, path);
   return net;
 }
 

@@ -2,6 +2,7 @@
 
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
+#include "seamnet/nn/archive.h"
 
 namespace seamnet::train {
 
@@ -18,12 +19,7 @@ void save_checkpoint(const std::string& path, const std::string& format, const s
   opt.save(optim);
   archive.write("model", model);
   archive.write("optimizer", optim);
-  std::string bytes;
-  archive.save_to([&bytes](const void* data, size_t size) -> size_t {
-    bytes.append(static_cast<const char*>(data), size);
-    return size;
-  });
-  write_file_atomic(path, bytes);
+  nn::write_archive_atomic(archive, path);
 }
 
 TrainState load_checkpoint(const std::string& path, const std::string& format, const std::string& options_json,
