@@ -120,25 +120,6 @@ TEST_F(LayersTest, PanelEncoderRejectsBadShapes) {
 
 // --- Graph attention -----------------------------------------------------------------------------
 
-// Central finite differences of f w.r.t. the entries `which` of `x` (flat indices; modified in
-// place, then restored). Returns the numeric derivatives [which.size()].
-torch::Tensor finite_difference(const std::function<double()>& f, torch::Tensor x,
-                                const std::vector<int64_t>& which, double eps) {
-  torch::NoGradGuard no_grad;
-  torch::Tensor g = torch::zeros({static_cast<int64_t>(which.size())}, torch::kDouble);
-  auto flat = x.view({-1});
-  for (size_t k = 0; k < which.size(); ++k) {
-    const double orig = flat[which[k]].item<double>();
-    flat[which[k]] = orig + eps;
-    const double fp = f();
-    flat[which[k]] = orig - eps;
-    const double fm = f();
-    flat[which[k]] = orig;
-    g[k] = (fp - fm) / (2 * eps);
-  }
-  return g;
-}
-
 // All flat indices of x, or `limit` random distinct ones when x is larger.
 std::vector<int64_t> entries(const torch::Tensor& x, int64_t limit) {
   torch::Tensor idx = x.numel() <= limit ? torch::arange(x.numel()) : torch::randperm(x.numel()).slice(0, 0, limit);
@@ -187,7 +168,7 @@ TEST_F(LayersTest, GraphAttentionGradientsMatchFiniteDifferences) {
       const auto which = entries(inputs[k], k < 2 ? inputs[k].numel() : 8);
       const torch::Tensor autograd = grads[k].reshape({-1}).index_select(
           0, torch::tensor(which, torch::kLong));
-      expect_gradients_match(autograd, finite_difference(value, inputs[k].detach(), which, 1e-6),
+      expect_gradients_match(autograd, test::finite_difference(value, inputs[k].detach(), which, 1e-6),
                              k == 0 ? "h" : k == 1 ? "edges" : names[k - 2]);
     }
   }

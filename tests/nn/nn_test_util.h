@@ -4,6 +4,8 @@
 #include <torch/torch.h>
 
 #include <cstdlib>
+#include <functional>
+#include <vector>
 
 #include "seamnet/nn/runtime.h"
 
@@ -21,6 +23,25 @@ inline int threads() {
 inline void set_up(uint64_t seed) {
   set_num_threads(threads());
   torch::manual_seed(seed);
+}
+
+/// Central finite differences of f w.r.t. the entries `which` of `x` (flat indices; modified in
+/// place, then restored). Returns the numeric derivatives [which.size()], double.
+inline torch::Tensor finite_difference(const std::function<double()>& f, torch::Tensor x,
+                                       const std::vector<int64_t>& which, double eps) {
+  torch::NoGradGuard no_grad;
+  torch::Tensor g = torch::zeros({static_cast<int64_t>(which.size())}, torch::kDouble);
+  auto flat = x.view({-1});
+  for (size_t k = 0; k < which.size(); ++k) {
+    const double orig = flat[which[k]].item<double>();
+    flat[which[k]] = orig + eps;
+    const double fp = f();
+    flat[which[k]] = orig - eps;
+    const double fm = f();
+    flat[which[k]] = orig;
+    g[k] = (fp - fm) / (2 * eps);
+  }
+  return g;
 }
 
 }  // namespace seamnet::nn::test

@@ -131,25 +131,6 @@ TEST_F(SeamNetTest, ReversePairIndexAndPairChecks) {
 
 // --- edge refinement layer: gradient check -------------------------------------------------------
 
-// Central finite differences of f w.r.t. the entries `which` of `x` (flat indices; modified in
-// place, then restored).
-torch::Tensor finite_difference(const std::function<double()>& f, torch::Tensor x,
-                                const std::vector<int64_t>& which, double eps) {
-  torch::NoGradGuard no_grad;
-  torch::Tensor g = torch::zeros({static_cast<int64_t>(which.size())}, torch::kDouble);
-  auto flat = x.view({-1});
-  for (size_t k = 0; k < which.size(); ++k) {
-    const double orig = flat[which[k]].item<double>();
-    flat[which[k]] = orig + eps;
-    const double fp = f();
-    flat[which[k]] = orig - eps;
-    const double fm = f();
-    flat[which[k]] = orig;
-    g[k] = (fp - fm) / (2 * eps);
-  }
-  return g;
-}
-
 TEST_F(SeamNetTest, EdgeUpdateAttentionGradientsMatchFiniteDifferences) {
   const int64_t n = 4, din = 5, dout = 6, f = 7;
   EdgeUpdateAttention layer(EdgeUpdateAttentionOptions(din, dout, f).heads(2).head_dim(3));
@@ -184,7 +165,7 @@ TEST_F(SeamNetTest, EdgeUpdateAttentionGradientsMatchFiniteDifferences) {
     torch::Tensor idx = torch::randperm(inputs[k].numel()).slice(0, 0, count);
     const std::vector<int64_t> which(idx.data_ptr<int64_t>(), idx.data_ptr<int64_t>() + count);
     const torch::Tensor autograd = grads[k].reshape({-1}).index_select(0, idx);
-    const torch::Tensor numeric = finite_difference(value, inputs[k].detach(), which, 1e-6);
+    const torch::Tensor numeric = test::finite_difference(value, inputs[k].detach(), which, 1e-6);
     const std::string what = k == 0 ? "nodes" : k == 1 ? "edges" : names[k - 2];
     const double rel =
         (autograd - numeric).norm().item<double>() / std::max(numeric.norm().item<double>(), 1e-12);
