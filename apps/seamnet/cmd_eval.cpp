@@ -1,5 +1,6 @@
 // seamnet eval …: evaluation commands. `eval stitches` scores predicted stitches against the
 // ground truth of a folder of GarmentCode patterns.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +10,7 @@
 #include "seamnet/eval/stitch_eval.h"
 #include "seamnet/nn/runtime.h"
 #include "seamnet/predict/predictor.h"
+#include "seamnet/reconstruct/matcher.h"
 #include "seamnet/train/seam_train.h"
 #include "seamnet/train/topology_train.h"
 
@@ -105,15 +107,28 @@ void register_eval(CLI::App& app) {
   st->add_option("-j,--threads", opts->threads, "worker threads")->check(CLI::Range(1, 64));
   auto models = std::make_shared<std::string>("models");
   auto resample = std::make_shared<double>(0.0);
-  auto conn_threshold = std::make_shared<double>(-1.0);
+  auto conn_threshold = std::make_shared<double>(PredictorOptions().connectivity_threshold);
   auto self_min = std::make_shared<double>(PredictorOptions().self_pair_min_confidence);
   st->add_option("--models", *models, "folder with topology.pt and seam.pt (without --oracle)")->capture_default_str();
-  st->add_option("--threshold", *conn_threshold, "connectivity threshold of the candidate graph (default: the model's)");
+  st->add_option("--threshold", *conn_threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
   st->add_option("--self-min", *self_min, "minimum confidence of a self-pair map (darts)")->capture_default_str();
+  auto inclusive = std::make_shared<bool>(false);
+  auto matcher = std::make_shared<std::string>();
+  auto geometric = std::make_shared<bool>(false);
+  st->add_option("--matcher", *matcher, "learned cluster matcher (default: <models>/matcher.json when it exists)");
+  st->add_flag("--geometric-matcher", *geometric, "match clusters by the geometric cost instead");
+  auto min_segment = std::make_shared<double>(PredictorOptions().reconstruct.min_segment_cm);
+  st->add_option("--min-segment-cm", *min_segment, "reconstruction: drop sewn runs shorter than this")->capture_default_str();
+  st->add_flag("--no-exclusive", *inclusive, "let several maps of a panel claim one boundary sample (ablation)");
   st->add_option("--resample-cm", *resample, "resample the boundaries into straight pieces first (robustness)");
-  st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min]() {
+  st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min, inclusive, min_segment, matcher, geometric]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
+    std::string matcher_file = *matcher;
+    if (matcher_file.empty() && std::filesystem::exists(*models + "/matcher.json")) matcher_file = *models + "/matcher.json";
+    if (*geometric) matcher_file.clear();
+    if (opts->oracle && !matcher_file.empty())
+      opts->oracle_reconstruct.matcher = std::make_shared<ClusterMatcher>(load_cluster_matcher(matcher_file));
     if (!opts->oracle) {
       PredictorOptions po;
       po.topology_model = *models + "/topology.pt";
@@ -121,6 +136,9 @@ void register_eval(CLI::App& app) {
       po.resample_cm = *resample;
       po.connectivity_threshold = *conn_threshold;
       po.self_pair_min_confidence = *self_min;
+      po.exclusive_samples = !*inclusive;
+      po.reconstruct.min_segment_cm = *min_segment;
+      po.matcher_model = matcher_file;
       nn::set_num_threads(1);  // one LibTorch thread per evaluation worker
       predictor = std::make_unique<Predictor>(po);
       fn = [&predictor](const Pattern& p, const std::vector<Boundary>&) { return predictor->predict(p).seams; };
@@ -134,7 +152,8 @@ void register_eval(CLI::App& app) {
     auto files = list_pattern_files(*data, opts->ids);
     if (files.empty()) throw Error(*data + ": no pattern files found");
     StitchEvalResult r = evaluate_stitch_predictor(files, fn, *opts);
-    std::cout << format_stitch_scores(r);
+    std::cout << "cluster matcher: " << (matcher_file.empty() ? std::string("geometric") : matcher_file) << "\n"
+              << format_stitch_scores(r);
     if (!json_out->empty()) write_file_atomic(*json_out, stitch_scores_json(r).dump(2) + "\n");
   });
   register_eval_topology(*eval);

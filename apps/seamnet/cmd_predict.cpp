@@ -45,7 +45,7 @@ struct Args {
   std::string out, models, svg, png;
   bool want_svg = false, want_png = false, quiet = false;
   int threads = 2;
-  double threshold = -1, resample_cm = 0;
+  double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
   LoadOptions load;
 };
 
@@ -96,7 +96,7 @@ void register_predict(CLI::App& app) {
   cmd->add_option("--svg", a->svg, "SVG preview (one input: its path; batch: flag)")->expected(0, 1);
   cmd->add_option("--png", a->png, "PNG preview (one input: its path; batch: flag)")->expected(0, 1);
   cmd->add_option("--models", a->models, "folder with topology.pt and seam.pt (default: the shipped models)");
-  cmd->add_option("--threshold", a->threshold, "connectivity threshold (default: the model's)");
+  cmd->add_option("--threshold", a->threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
   cmd->add_option("--resample-cm", a->resample_cm, "resample boundaries into straight pieces of this length first");
   cmd->add_option("-j,--threads", a->threads, "worker threads")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_option("--format", a->load.format, "input format (json, dxf, svg); default: from the extension");
@@ -137,6 +137,7 @@ void register_predict(CLI::App& app) {
     po.seam_model = (fs::path(dir) / "seam.pt").string();
     po.connectivity_threshold = a->threshold;
     po.resample_cm = a->resample_cm;
+    if (fs::exists(fs::path(dir) / "matcher.json")) po.matcher_model = (fs::path(dir) / "matcher.json").string();
     const int workers = batch ? std::min<int>(a->threads, static_cast<int>(files.size())) : 1;
     nn::set_num_threads(workers > 1 ? 1 : a->threads);
     const Predictor predictor(po);

@@ -115,6 +115,7 @@ void register_train(CLI::App& app) {
   train->require_subcommand(1);
   register_train_topology(*train);
   register_train_seam(*train);
+  register_train_matcher(*train);
 }
 
 }  // namespace seamnet::cli

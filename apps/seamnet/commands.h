@@ -14,6 +14,7 @@ void register_raster(CLI::App& app);
 void register_dataset(CLI::App& app);
 void register_eval(CLI::App& app);
 void register_train(CLI::App& app);
+void register_train_matcher(CLI::App& train);  // cmd_matcher.cpp
 void register_predict(CLI::App& app);
 
 }  // namespace seamnet::cli

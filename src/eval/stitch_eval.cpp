@@ -54,7 +54,7 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
         std::vector<Seam> pred;
         if (options.oracle) {
           auto ev = evidence_from_seams(gt, bin, options.oracle_samples_per_cm);
-          pred = reconstruct_seams(input, bin, ev).seams;
+          pred = reconstruct_seams(input, bin, ev, options.oracle_reconstruct).seams;
         } else {
           pred = predictor(input, bin);
         }

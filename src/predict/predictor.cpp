@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "seamnet/core/error.h"
+#include "seamnet/reconstruct/matcher.h"
 #include "seamnet/reconstruct/stitch_writer.h"
 #include "seamnet/seams/seam.h"
 
@@ -103,6 +104,27 @@ double mean_on_probability(const std::vector<float>& prob) {
 
 }  // namespace
 
+void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_count) {
+  // Every reading of panel p's boundary: all were read at p's samples in the same order.
+  std::vector<std::vector<std::vector<float>*>> readings(static_cast<size_t>(panel_count));
+  for (PairEvidence& e : evidence) {
+    readings.at(static_cast<size_t>(e.panel_a)).push_back(&e.a.prob);
+    if (e.panel_b != e.panel_a) readings.at(static_cast<size_t>(e.panel_b)).push_back(&e.b.prob);
+  }
+  for (const auto& maps : readings) {
+    if (maps.size() < 2) continue;
+    const size_t s = maps.front()->size();
+    for (const auto* m : maps) SEAMNET_CHECK(m->size() == s, "evidence of one panel read at different samples");
+    for (size_t k = 0; k < s; ++k) {
+      size_t best = 0;
+      for (size_t m = 1; m < maps.size(); ++m)
+        if ((*maps[m])[k] > (*maps[best])[k]) best = m;
+      for (size_t m = 0; m < maps.size(); ++m)
+        if (m != best) (*maps[m])[k] = 0.0f;
+    }
+  }
+}
+
 Predictor::Predictor(const PredictorOptions& options) : options_(options) {
   for (const std::string& f : {options.topology_model, options.seam_model})
     SEAMNET_CHECK(std::filesystem::exists(f), f << ": model file not found (see models/MODEL_CARD.md, or pass --models DIR)");
@@ -116,13 +138,17 @@ Predictor::Predictor(const PredictorOptions& options) : options_(options) {
   seam_ = nn::load_seam_net(options.seam_model, &meta);
   seam_->eval();
   seam_input_ = input_options_from_json(meta);
+  if (!options.matcher_model.empty())
+    options_.reconstruct.matcher = std::make_shared<ClusterMatcher>(load_cluster_matcher(options.matcher_model));
   for (auto* o : {&topology_input_, &seam_input_})
     if (options.resample_cm > 0) o->canon.resample_spacing_cm = options.resample_cm;
 }
 
 std::string Predictor::description() const {
-  return std::filesystem::path(options_.topology_model).filename().string() + " + " +
-         std::filesystem::path(options_.seam_model).filename().string();
+  std::string d = std::filesystem::path(options_.topology_model).filename().string() + " + " +
+                  std::filesystem::path(options_.seam_model).filename().string();
+  if (!options_.matcher_model.empty()) d += " + " + std::filesystem::path(options_.matcher_model).filename().string();
+  return d;
 }
 
 Prediction Predictor::predict(const Pattern& pattern) const {
@@ -202,6 +228,7 @@ Prediction Predictor::predict(const Pattern& pattern) const {
     }
     evidence.push_back(std::move(e));
   }
+  if (options_.exclusive_samples) keep_strongest_per_sample(evidence, static_cast<int>(n));
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams. Should two still share an edge after vertex

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "seamnet/core/error.h"
+#include "seamnet/reconstruct/matcher.h"
 
 namespace seamnet {
 namespace {
@@ -192,23 +193,99 @@ std::vector<double> turning_profile(const Cluster& c, bool backward, const Bound
   return out;
 }
 
-// Cost of sewing cluster ca (forward) to cb (backward): length ratio, shape profile, and the
-// boundary's turn at the ends that meet (start of A with end of B, end of A with start of B).
-double match_cost(const Cluster& ca, const Boundary& ba, const Cluster& cb, const Boundary& bb) {
-  double cost = std::abs(std::log(ca.sewn / cb.sewn));
-  std::vector<double> pa = turning_profile(ca, false, ba), pb = turning_profile(cb, true, bb);
-  for (size_t i = 0; i < pa.size(); ++i) cost += std::abs(pa[i] - pb[i]);
+// Features of sewing cluster ca (forward) to cb (backward), matcher.h: length ratio, shape profile
+// inside and just beyond the ends, the boundary's turn at the ends that meet (start of A with end
+// of B, end of A with start of B), boundary share, segment counts.
+// Share of the points a little beyond a cluster's reading start (before = true) or end that lie in
+// `sewn` (what any pair's evidence claims on that panel).
+double sewn_beyond(const Cluster& c, bool backward, bool before, const Boundary& b,
+                   const std::vector<BoundaryInterval>& sewn, double margin_cm = 6.0, int samples = 4) {
+  const double dir = (backward ? -1.0 : 1.0) * (before ? -1.0 : 1.0);
+  const double from = cluster_position(c, before ? 0 : 1, backward, b);
+  int hit = 0;
+  for (int k = 1; k <= samples; ++k) {
+    const double s = b.wrap(from + dir * margin_cm * k / samples);
+    for (const auto& iv : sewn)
+      if (interval_covers(iv, s, b.length(), 0)) {
+        ++hit;
+        break;
+      }
+  }
+  return static_cast<double>(hit) / samples;
+}
+
+MatchFeatures match_features(const Cluster& ca, const Boundary& ba, const std::vector<BoundaryInterval>& sewn_a,
+                             const Cluster& cb, const Boundary& bb, const std::vector<BoundaryInterval>& sewn_b) {
+  constexpr int kMargin = 4;
+  MatchFeatures f{};
+  f[0] = std::abs(std::log(ca.sewn / cb.sewn));
+  std::vector<double> pa = turning_profile(ca, false, ba, 24, 6.0, kMargin), pb = turning_profile(cb, true, bb, 24, 6.0, kMargin);
+  for (size_t i = 0; i < pa.size(); ++i) {
+    const bool beyond = i < kMargin || i + kMargin >= pa.size();
+    f[beyond ? 2 : 1] += std::abs(pa[i] - pb[i]);
+  }
   auto end_turn = [](const Boundary& b, double s) {
     Vec2 t0 = b.tangent_at(s - 0.3), t1 = b.tangent_at(s + 0.3);
     return std::acos(std::clamp(t0.dot(t1), -1.0, 1.0));
   };
-  cost += std::abs(end_turn(ba, cluster_position(ca, 0, false, ba)) - end_turn(bb, cluster_position(cb, 0, true, bb)));
-  cost += std::abs(end_turn(ba, cluster_position(ca, 1, false, ba)) - end_turn(bb, cluster_position(cb, 1, true, bb)));
+  f[3] = std::abs(end_turn(ba, cluster_position(ca, 0, false, ba)) - end_turn(bb, cluster_position(cb, 0, true, bb)));
+  f[4] = std::abs(end_turn(ba, cluster_position(ca, 1, false, ba)) - end_turn(bb, cluster_position(cb, 1, true, bb)));
+  f[5] = std::abs(ca.sewn / ba.length() - cb.sewn / bb.length());
+  f[6] = std::abs(static_cast<double>(ca.segs.size()) - static_cast<double>(cb.segs.size()));
+  f[7] = std::abs(sewn_beyond(ca, false, true, ba, sewn_a) - sewn_beyond(cb, true, true, bb, sewn_b)) +
+         std::abs(sewn_beyond(ca, false, false, ba, sewn_a) - sewn_beyond(cb, true, false, bb, sewn_b));
+  return f;
+}
+
+std::vector<std::vector<double>> match_costs(const std::vector<Cluster>& ca, const Boundary& ba,
+                                             const std::vector<BoundaryInterval>& sewn_a,
+                                             const std::vector<Cluster>& cb, const Boundary& bb,
+                                             const std::vector<BoundaryInterval>& sewn_b,
+                                             const ReconstructOptions& opt) {
+  std::vector<std::vector<double>> cost(ca.size(), std::vector<double>(cb.size()));
+  if (ca.size() * cb.size() <= 1) return cost;  // nothing to decide
+  for (size_t i = 0; i < ca.size(); ++i)
+    for (size_t j = 0; j < cb.size(); ++j) {
+      const MatchFeatures f = match_features(ca[i], ba, sewn_a, cb[j], bb, sewn_b);
+      cost[i][j] = opt.matcher ? opt.matcher->cost(f) : geometric_match_cost(f);
+    }
   return cost;
 }
 
+// Per panel, every segment any pair's evidence claims (self pairs included): the context the
+// matcher reads beyond a cluster's ends.
+std::vector<std::vector<BoundaryInterval>> sewn_cover(const std::vector<PairEvidence>& evidence,
+                                                      const std::vector<Boundary>& bs,
+                                                      const std::vector<std::vector<double>>& corners,
+                                                      const ReconstructOptions& opt) {
+  std::vector<std::vector<BoundaryInterval>> sewn(bs.size());
+  for (const PairEvidence& pe : evidence) {
+    for (const Segment& s : extract_segments(pe.a, bs[pe.panel_a], corners[pe.panel_a], opt)) sewn[pe.panel_a].push_back(s.iv);
+    if (pe.panel_a == pe.panel_b) continue;
+    for (const Segment& s : extract_segments(pe.b, bs[pe.panel_b], corners[pe.panel_b], opt)) sewn[pe.panel_b].push_back(s.iv);
+  }
+  return sewn;
+}
+
+// What reconstruction knows of a garment before matching: corners and vertex turns per panel, the
+// self seams (darts) and the stretches they cover, what any pair's evidence claims per panel.
+struct Prepared {
+  std::vector<std::vector<double>> corners;
+  std::vector<std::vector<std::pair<double, double>>> turns;
+  std::vector<Seam> self;
+  std::vector<std::vector<BoundaryInterval>> self_cover, sewn;
+};
+
+// Clusters of one side of a pair's evidence.
+std::vector<Cluster> side_clusters(const BoundaryEvidence& ev, int panel, const std::vector<Boundary>& bs,
+                                   const Prepared& g, const ReconstructOptions& opt) {
+  return cluster_segments(extract_segments(ev, bs[panel], g.corners[panel], opt), bs[panel], g.self_cover[panel], opt);
+}
+
+}  // namespace
+
 // The assignment of clusters with the least total cost: exhaustive for small counts, greedy beyond.
-std::vector<std::pair<size_t, size_t>> assign(const std::vector<std::vector<double>>& cost) {
+std::vector<std::pair<size_t, size_t>> assign_clusters(const std::vector<std::vector<double>>& cost) {
   const size_t m = cost.size(), n = m ? cost[0].size() : 0;
   std::vector<std::pair<size_t, size_t>> best;
   if (m == 0 || n == 0) return best;
@@ -250,6 +327,8 @@ std::vector<std::pair<size_t, size_t>> assign(const std::vector<std::vector<doub
   }
   return best;
 }
+
+namespace {
 
 // Step 4: proportional correspondence of two clusters, A forward against B backward.
 std::vector<Seam> correspond(int pa, const Cluster& ca, int pb, const Cluster& cb, const Boundary& ba,
@@ -434,44 +513,52 @@ std::vector<PairEvidence> evidence_from_seams(const std::vector<Seam>& seams, co
   return out;
 }
 
-ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Boundary>& bs,
-                                    const std::vector<PairEvidence>& evidence, const ReconstructOptions& opt) {
-  ReconstructResult res;
+namespace {
+
+Prepared prepare(const Pattern& pattern, const std::vector<Boundary>& bs, const std::vector<PairEvidence>& evidence,
+                 const ReconstructOptions& opt) {
   const int np = static_cast<int>(pattern.panels.size());
   SEAMNET_CHECK(static_cast<int>(bs.size()) == np, "one boundary per panel expected");
-  std::vector<std::vector<double>> corners(np);
-  std::vector<std::vector<std::pair<double, double>>> turns(np);
+  Prepared g;
+  g.corners.resize(np);
+  g.turns.resize(np);
+  g.self_cover.resize(np);
   for (int p = 0; p < np; ++p) {
-    turns[p] = vertex_turns(pattern.panels[p], bs[p]);
-    for (auto [pos, turn] : turns[p])
-      if (turn > opt.corner_turn_deg) corners[p].push_back(pos);
+    g.turns[p] = vertex_turns(pattern.panels[p], bs[p]);
+    for (auto [pos, turn] : g.turns[p])
+      if (turn > opt.corner_turn_deg) g.corners[p].push_back(pos);
   }
-
   // Self pairs first: their sides tell the clustering where darts are.
-  std::vector<Seam> seams;
-  std::vector<std::vector<BoundaryInterval>> self_cover(np);
   for (const PairEvidence& pe : evidence) {
     SEAMNET_CHECK(pe.panel_a >= 0 && pe.panel_a < np && pe.panel_b >= 0 && pe.panel_b < np,
                   "evidence names panel " << pe.panel_a << "/" << pe.panel_b << " of " << np);
     if (pe.panel_a != pe.panel_b) continue;
-    auto segs = extract_segments(pe.a, bs[pe.panel_a], corners[pe.panel_a], opt);
-    for (Seam& s : self_seams(pe.panel_a, segs, bs[pe.panel_a], turns[pe.panel_a], opt)) {
-      self_cover[pe.panel_a].push_back(s.a);
-      self_cover[pe.panel_a].push_back(s.b);
-      seams.push_back(s);
+    auto segs = extract_segments(pe.a, bs[pe.panel_a], g.corners[pe.panel_a], opt);
+    for (Seam& s : self_seams(pe.panel_a, segs, bs[pe.panel_a], g.turns[pe.panel_a], opt)) {
+      g.self_cover[pe.panel_a].push_back(s.a);
+      g.self_cover[pe.panel_a].push_back(s.b);
+      g.self.push_back(s);
     }
   }
+  g.sewn = sewn_cover(evidence, bs, g.corners, opt);
+  return g;
+}
+
+}  // namespace
+
+ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Boundary>& bs,
+                                    const std::vector<PairEvidence>& evidence, const ReconstructOptions& opt) {
+  ReconstructResult res;
+  const int np = static_cast<int>(pattern.panels.size());
+  const Prepared g = prepare(pattern, bs, evidence, opt);
+  std::vector<Seam> seams = g.self;
   for (const PairEvidence& pe : evidence) {
     if (pe.panel_a == pe.panel_b) continue;
     const Boundary& ba = bs[pe.panel_a];
     const Boundary& bb = bs[pe.panel_b];
-    auto ca = cluster_segments(extract_segments(pe.a, ba, corners[pe.panel_a], opt), ba, self_cover[pe.panel_a], opt);
-    auto cb = cluster_segments(extract_segments(pe.b, bb, corners[pe.panel_b], opt), bb, self_cover[pe.panel_b], opt);
-    // Step 3: cluster matching by length, shape and end geometry.
-    std::vector<std::vector<double>> cost(ca.size(), std::vector<double>(cb.size()));
-    for (size_t i = 0; i < ca.size(); ++i)
-      for (size_t j = 0; j < cb.size(); ++j) cost[i][j] = match_cost(ca[i], ba, cb[j], bb);
-    for (auto [i, j] : assign(cost)) {
+    const auto ca = side_clusters(pe.a, pe.panel_a, bs, g, opt), cb = side_clusters(pe.b, pe.panel_b, bs, g, opt);
+    // Step 3: cluster matching (learned, or by length, shape and end geometry).
+    for (auto [i, j] : assign_clusters(match_costs(ca, ba, g.sewn[pe.panel_a], cb, bb, g.sewn[pe.panel_b], opt))) {
       double ratio = std::max(ca[i].sewn, cb[j].sewn) / std::max(1e-9, std::min(ca[i].sewn, cb[j].sewn));
       if (ratio > opt.max_gathering)
         res.warnings.push_back("panels '" + pattern.panels[pe.panel_a].name + "' and '" + pattern.panels[pe.panel_b].name +
@@ -509,6 +596,40 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
   }
   classify_seams(res.seams, pattern, bs);
   return res;
+}
+
+std::vector<MatchProblem> match_problems(const Pattern& pattern, const std::vector<Boundary>& bs,
+                                         const std::vector<Seam>& gt, const ReconstructOptions& opt,
+                                         int samples_per_cm) {
+  const std::vector<PairEvidence> evidence = evidence_from_seams(gt, bs, samples_per_cm);
+  const Prepared g = prepare(pattern, bs, evidence, opt);
+  auto covered = [](const Cluster& c, const BoundaryInterval& side, double L) {
+    double o = 0;
+    for (const auto& iv : c.segs) o += interval_overlap(iv, side, L);
+    return o > 0.5 * side.length_cm;
+  };
+  std::vector<MatchProblem> out;
+  for (const PairEvidence& pe : evidence) {
+    if (pe.panel_a == pe.panel_b) continue;
+    const Boundary& ba = bs[pe.panel_a];
+    const Boundary& bb = bs[pe.panel_b];
+    const auto ca = side_clusters(pe.a, pe.panel_a, bs, g, opt), cb = side_clusters(pe.b, pe.panel_b, bs, g, opt);
+    if (ca.size() * cb.size() <= 1) continue;
+    MatchProblem mp;
+    mp.features.assign(ca.size(), std::vector<MatchFeatures>(cb.size()));
+    mp.truth.assign(ca.size(), std::vector<bool>(cb.size(), false));
+    for (size_t i = 0; i < ca.size(); ++i)
+      for (size_t j = 0; j < cb.size(); ++j) mp.features[i][j] = match_features(ca[i], ba, g.sewn[pe.panel_a], cb[j], bb, g.sewn[pe.panel_b]);
+    for (const Seam& g : gt) {
+      if (std::minmax(g.panel_a, g.panel_b) != std::minmax(pe.panel_a, pe.panel_b)) continue;
+      const Seam v = g.panel_a == pe.panel_a ? g : flip_sides(g);
+      for (size_t i = 0; i < ca.size(); ++i)
+        for (size_t j = 0; j < cb.size(); ++j)
+          if (covered(ca[i], v.a, ba.length()) && covered(cb[j], v.b, bb.length())) mp.truth[i][j] = true;
+    }
+    out.push_back(std::move(mp));
+  }
+  return out;
 }
 
 }  // namespace seamnet

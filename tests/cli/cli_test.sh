@@ -100,6 +100,20 @@ if has_command train; then
   check eval-bad-model 1 "$BIN" eval topology --cache "$TMP/tiny" --model "$TMP/bad.pt" --json "$TMP/bad.json.out"
   expect_output eval-bad-model "bad.pt"
   expect_absent eval-bad-model "$TMP/bad.json.out"
+  # The learned cluster matcher: fits on ground-truth seams; unreadable patterns are skipped by name.
+  printf '{"train":["two_panels","skirt_2021","bad"],"val":["two_panels"]}' >"$TMP/msplit.json"
+  mkdir -p "$TMP/mdata" && cp "$DATA"/gc/*.json "$TMP/mdata/" && echo '{"pattern": {' >"$TMP/mdata/bad.json"
+  check train-matcher 0 "$BIN" train matcher --data "$TMP/mdata" --split "$TMP/msplit.json" --out "$TMP/m.json" -j 2 -q
+  expect_output train-matcher "assignment accuracy learned"
+  expect_output train-matcher "skipped $TMP/mdata/bad.json"
+  check eval-matcher 0 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/m.json"
+  expect_output eval-matcher "cluster matcher: $TMP/m.json"
+  echo '{"format":"seamnet-cluster-matcher","version":1,"mean":[0]}' >"$TMP/badm.json"
+  check eval-bad-matcher 1 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/badm.json"
+  expect_output eval-bad-matcher "badm.json: field \"mean\""
+  printf '{"train":["bad"],"val":[]}' >"$TMP/msplit2.json"
+  check train-matcher-unreadable 1 "$BIN" train matcher --data "$TMP/mdata" --split "$TMP/msplit2.json" --out "$TMP/m2.json" -q
+  expect_absent train-matcher-unreadable "$TMP/m2.json"
 fi
 # predict needs the shipped models (models/ beside the build folder, found by the binary itself).
 if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA/../../models/seam.pt" ]; then

@@ -47,12 +47,14 @@ TEST_F(PredictorTest, RunsEndToEndAndWritesALoadablePattern) {
   PredictorOptions o;
   o.topology_model = dir + "/topology.pt";
   o.seam_model = dir + "/seam.pt";
+  o.connectivity_threshold = -1;  // the model's
   Predictor predictor(o);
   Pattern p = read_garmentcode(std::string(SEAMNET_TEST_DATA) + "/raster/skirt_dart.json");
   const int n = static_cast<int>(p.panels.size());
   const Prediction pred = predictor.predict(p);
   ASSERT_EQ(static_cast<int>(pred.labels.size()), n);
   ASSERT_EQ(static_cast<int>(pred.connectivity.size()), n);
+  EXPECT_EQ(pred.connectivity_threshold, 0.0);
   EXPECT_EQ(static_cast<int>(pred.candidate_pairs.size()), n + n * (n - 1) / 2);
   for (double c : pred.label_confidence) EXPECT_TRUE(c > 0 && c <= 1);
   const StitchedPattern st = apply_seams(p, pred.seams);
@@ -81,6 +83,41 @@ TEST_F(PredictorTest, MissingModelNamesTheFile) {
   }
   EXPECT_THROW(input_options_from_json("{}"), Error);
   EXPECT_EQ(input_options_from_json(R"({"raster":{"raster":{"res_px":48}}})").raster.res_px, 48);
+}
+
+TEST(KeepStrongestPerSample, EachSampleKeepsOnlyItsStrongestMap) {
+  auto reading = [](std::vector<float> p) {
+    BoundaryEvidence e;
+    for (size_t k = 0; k < p.size(); ++k) e.position_cm.push_back(static_cast<double>(k));
+    e.prob = std::move(p);
+    return e;
+  };
+  // Panel 0 is read by the self pair (0,0), by (0,1) as `a` and by (0,2) as `a`; panel 1 by (0,1)
+  // as `b` only; panel 2 by (0,2) as `b` and by (1,2) as `b`.
+  std::vector<PairEvidence> ev(4);
+  ev[0].panel_a = ev[0].panel_b = 0;
+  ev[0].a = reading({0.9f, 0.1f, 0.2f, 0.0f});
+  ev[1].panel_a = 0, ev[1].panel_b = 1;
+  ev[1].a = reading({0.8f, 0.7f, 0.6f, 0.0f});
+  ev[1].b = reading({0.3f, 0.4f, 0.5f});
+  ev[2].panel_a = 0, ev[2].panel_b = 2;
+  ev[2].a = reading({0.2f, 0.9f, 0.6f, 0.0f});
+  ev[2].b = reading({0.6f, 0.1f});
+  ev[3].panel_a = 1, ev[3].panel_b = 2;
+  ev[3].a = reading({0.9f, 0.9f, 0.9f});
+  ev[3].b = reading({0.5f, 0.5f});
+  keep_strongest_per_sample(ev, 3);
+  EXPECT_EQ(ev[0].a.prob, (std::vector<float>{0.9f, 0.0f, 0.0f, 0.0f}));
+  EXPECT_EQ(ev[1].a.prob, (std::vector<float>{0.0f, 0.0f, 0.6f, 0.0f}));  // tie at sample 2: earlier pair
+  EXPECT_EQ(ev[2].a.prob, (std::vector<float>{0.0f, 0.9f, 0.0f, 0.0f}));
+  EXPECT_EQ(ev[1].b.prob, (std::vector<float>{0.0f, 0.0f, 0.0f}));  // panel 1 read twice: (0,1).b, (1,2).a
+  EXPECT_EQ(ev[3].a.prob, (std::vector<float>{0.9f, 0.9f, 0.9f}));
+  EXPECT_EQ(ev[2].b.prob, (std::vector<float>{0.6f, 0.0f}));
+  EXPECT_EQ(ev[3].b.prob, (std::vector<float>{0.0f, 0.5f}));
+  // Positions are untouched; readings of different lengths for one panel are an error.
+  EXPECT_EQ(ev[1].a.position_cm.size(), 4u);
+  ev[3].b.prob.push_back(0.1f);
+  EXPECT_THROW(keep_strongest_per_sample(ev, 3), Error);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "seamnet/eval/stitch_metrics.h"
 #include "seamnet/pattern/pattern.h"
+#include "seamnet/reconstruct/reconstruct.h"
 
 namespace seamnet {
 
@@ -32,6 +33,7 @@ struct StitchEvalOptions {
   /// reconstruction.
   bool oracle = false;
   int oracle_samples_per_cm = 2;
+  ReconstructOptions oracle_reconstruct;  ///< e.g. a learned cluster matcher
 };
 
 /// Pattern files under `dir` (recursively), sorted; filtered by `ids` when given.

@@ -5,11 +5,12 @@
 ///  1. build_garment_input with the raster/canonical options stored in the model (no targets).
 ///  2. TopologyNet on the full graph: label probabilities p_i, connection probabilities c_ij.
 ///  3. Candidate ordered pairs: (i, j) and (j, i) for every i < j with c_ij ≥ the connectivity
-///     threshold (the model's THR from validation unless overridden), and every self pair (i, i).
+///     threshold (0.3 by default, or the model's THR from validation), and every self pair (i, i).
 ///  4. SeamNet with p_i as the semantics: one map per candidate pair on panel i's boundary.
 ///  5. Evidence per unordered pair: the map of (a, b) read at a's S boundary samples, the map of
 ///     (b, a) at b's, at the samples' stored-loop positions (reconstruct.h); c_ab as the pair
-///     probability; self pairs only when confident (self_pair_min_confidence). reconstruct_seams
+///     probability; self pairs only when confident (self_pair_min_confidence); then, per panel
+///     and sample, only the strongest map keeps its value (exclusive_samples). reconstruct_seams
 ///     turns it into seams.
 /// Nothing but the panels' geometry is read: names, stitches, labels and placement of the input
 /// never reach the networks (build_garment_input enforces it).
@@ -27,8 +28,10 @@ namespace seamnet {
 struct PredictorOptions {
   std::string topology_model = "models/topology.pt";
   std::string seam_model = "models/seam.pt";
-  /// < 0: the threshold stored in the topology model (best validation E-F1).
-  double connectivity_threshold = -1;
+  /// Connectivity threshold of the candidate graph. Lower than the topology model's own best-E-F1
+  /// threshold (stored in the model; used when this is < 0): stage 2 and reconstruction prune false
+  /// candidates, so recall is worth more here (0.3 chosen on gcd val, docs/RESULTS.md).
+  double connectivity_threshold = 0.3;
   /// Candidate self pairs (darts) for every panel.
   bool self_pairs = true;
   /// A self pair's map becomes evidence only when the mean probability of its samples at or above
@@ -36,10 +39,23 @@ struct PredictorOptions {
   /// dart-less panels with middling confidence (measured in docs/RESULTS.md: 0.98 lifts gcd-val
   /// point F1 from 0.642 to 0.693 at unchanged self-stitch recall). 0 keeps every self map.
   double self_pair_min_confidence = 0.98;
+  /// Each boundary sample is sewn to at most one partner: at every sample of a panel only the map
+  /// (over all of the panel's candidate pairs, self pair included) with the highest probability
+  /// keeps its value; the others are set to 0 there. Removes the overlapping claims the seam net
+  /// makes (docs/RESULTS.md has the measurement).
+  bool exclusive_samples = true;
   /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
   /// to CAD exports that come as dense polylines).
   double resample_cm = 0;
-  ReconstructOptions reconstruct;
+  /// Reconstruction settings for learned maps: sewn runs shorter than 2 cm are dropped (what is
+  /// left of a weak map where stronger ones took the samples; chosen on gcd val).
+  /// Learned cluster matcher (matcher.h, `seamnet train matcher`); empty: geometric matching.
+  std::string matcher_model;
+  ReconstructOptions reconstruct = [] {
+    ReconstructOptions r;
+    r.min_segment_cm = 2.0;
+    return r;
+  }();
 };
 
 struct Prediction {
@@ -51,6 +67,11 @@ struct Prediction {
   std::vector<std::string> warnings;
   double connectivity_threshold = 0.5;
 };
+
+/// Per panel and boundary sample, keeps the probability of the strongest of the panel's readings
+/// (PairEvidence::a of pairs with panel_a == p, ::b of pairs with panel_b == p) and zeroes the
+/// others; ties go to the earlier pair. All readings of one panel must have the same length.
+void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_count);
 
 /// The GarmentInputOptions encoded in a model's metadata (the cache header's options JSON).
 raster::GarmentInputOptions input_options_from_json(const std::string& json);

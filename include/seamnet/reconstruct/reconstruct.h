@@ -9,9 +9,10 @@
 ///     short or is (mostly) covered by a self-stitch of that panel (a dart between two halves of a
 ///     waist seam);
 ///  3. cluster matching across A and B: the assignment with the least summed cost, where the cost
-///     of sewing cluster a (read forward) to cluster b (read backward) adds |log length ratio|, the
-///     difference of their turning profiles (unsigned, so mirror images agree) and of the boundary
-///     turn at the ends that meet (geometric fallback of the paper's learned matcher);
+///     of sewing cluster a (read forward) to cluster b (read backward) is −log p(match) of the
+///     learned matcher (matcher.h) when one is given; the geometric fallback adds |log length
+///     ratio|, the difference of their turning profiles (unsigned, so mirror images agree) and of
+///     the boundary turn at the ends that meet;
 ///  4. intra-cluster correspondence: both clusters' sewn lengths are mapped proportionally onto each
 ///     other, A forward against B backward; the union of both sides' segment ends cuts the cluster
 ///     into one-to-one pieces, so one-to-one, many-to-one and many-to-many come out of one rule.
@@ -20,12 +21,15 @@
 /// Direction: sides run opposite along the **stored** loops (98.9 % of GarmentCode's seams do; see
 /// docs/RESULTS.md). Finally overlaps between seams on one boundary are resolved by confidence.
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "seamnet/seams/seam.h"
 
 namespace seamnet {
+
+struct ClusterMatcher;  // matcher.h
 
 /// Seam probability at sorted boundary positions of one panel.
 struct BoundaryEvidence {
@@ -49,6 +53,8 @@ struct ReconstructOptions {
   double cluster_gap_cm = 3.0;
   /// A pair whose sewn lengths differ by more than this factor is reported as suspicious.
   double max_gathering = 3.0;
+  /// Step 3 scores cluster pairs with this learned matcher (matcher.h); null: the geometric cost.
+  std::shared_ptr<const ClusterMatcher> matcher;
 };
 
 struct ReconstructResult {
