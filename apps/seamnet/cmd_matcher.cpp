@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -71,7 +72,7 @@ std::vector<MatchProblem> collect(const std::vector<std::string>& files, int thr
   if (!files.empty() && failures.size() == files.size()) throw Error(std::string("no ") + what + " pattern could be read");
   // Threads finish in any order: sort so training sees the same examples in the same order.
   std::sort(all.begin(), all.end(), [](const MatchProblem& x, const MatchProblem& y) {
-    return std::make_pair(x.features, x.truth) < std::make_pair(y.features, y.truth);
+    return std::tie(x.features, x.truth) < std::tie(y.features, y.truth);
   });
   return all;
 }

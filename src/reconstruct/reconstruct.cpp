@@ -252,35 +252,17 @@ std::vector<std::vector<double>> match_costs(const std::vector<Cluster>& ca, con
   return cost;
 }
 
-// Per panel, every segment any pair's evidence claims (self pairs included): the context the
-// matcher reads beyond a cluster's ends.
-std::vector<std::vector<BoundaryInterval>> sewn_cover(const std::vector<PairEvidence>& evidence,
-                                                      const std::vector<Boundary>& bs,
-                                                      const std::vector<std::vector<double>>& corners,
-                                                      const ReconstructOptions& opt) {
-  std::vector<std::vector<BoundaryInterval>> sewn(bs.size());
-  for (const PairEvidence& pe : evidence) {
-    for (const Segment& s : extract_segments(pe.a, bs[pe.panel_a], corners[pe.panel_a], opt)) sewn[pe.panel_a].push_back(s.iv);
-    if (pe.panel_a == pe.panel_b) continue;
-    for (const Segment& s : extract_segments(pe.b, bs[pe.panel_b], corners[pe.panel_b], opt)) sewn[pe.panel_b].push_back(s.iv);
-  }
-  return sewn;
-}
-
 // What reconstruction knows of a garment before matching: corners and vertex turns per panel, the
 // self seams (darts) and the stretches they cover, what any pair's evidence claims per panel.
 struct Prepared {
   std::vector<std::vector<double>> corners;
   std::vector<std::vector<std::pair<double, double>>> turns;
+  std::vector<std::vector<Segment>> segs_a, segs_b;  ///< per evidence item: its runs on A and on B
   std::vector<Seam> self;
+  /// Per panel: the stretches darts cover; every run any pair's evidence claims (self pairs
+  /// included) — the context the matcher reads beyond a cluster's ends.
   std::vector<std::vector<BoundaryInterval>> self_cover, sewn;
 };
-
-// Clusters of one side of a pair's evidence.
-std::vector<Cluster> side_clusters(const BoundaryEvidence& ev, int panel, const std::vector<Boundary>& bs,
-                                   const Prepared& g, const ReconstructOptions& opt) {
-  return cluster_segments(extract_segments(ev, bs[panel], g.corners[panel], opt), bs[panel], g.self_cover[panel], opt);
-}
 
 }  // namespace
 
@@ -523,25 +505,40 @@ Prepared prepare(const Pattern& pattern, const std::vector<Boundary>& bs, const 
   g.corners.resize(np);
   g.turns.resize(np);
   g.self_cover.resize(np);
+  g.sewn.resize(np);
   for (int p = 0; p < np; ++p) {
     g.turns[p] = vertex_turns(pattern.panels[p], bs[p]);
     for (auto [pos, turn] : g.turns[p])
       if (turn > opt.corner_turn_deg) g.corners[p].push_back(pos);
   }
-  // Self pairs first: their sides tell the clustering where darts are.
+  // Step 1 once per evidence item; every later step reads these runs.
   for (const PairEvidence& pe : evidence) {
     SEAMNET_CHECK(pe.panel_a >= 0 && pe.panel_a < np && pe.panel_b >= 0 && pe.panel_b < np,
                   "evidence names panel " << pe.panel_a << "/" << pe.panel_b << " of " << np);
-    if (pe.panel_a != pe.panel_b) continue;
-    auto segs = extract_segments(pe.a, bs[pe.panel_a], g.corners[pe.panel_a], opt);
-    for (Seam& s : self_seams(pe.panel_a, segs, bs[pe.panel_a], g.turns[pe.panel_a], opt)) {
-      g.self_cover[pe.panel_a].push_back(s.a);
-      g.self_cover[pe.panel_a].push_back(s.b);
+    g.segs_a.push_back(extract_segments(pe.a, bs[pe.panel_a], g.corners[pe.panel_a], opt));
+    g.segs_b.push_back(pe.panel_a == pe.panel_b ? std::vector<Segment>{}
+                                                : extract_segments(pe.b, bs[pe.panel_b], g.corners[pe.panel_b], opt));
+    for (const Segment& sg : g.segs_a.back()) g.sewn[pe.panel_a].push_back(sg.iv);
+    for (const Segment& sg : g.segs_b.back()) g.sewn[pe.panel_b].push_back(sg.iv);
+  }
+  // Self pairs first: their sides tell the clustering where darts are.
+  for (size_t k = 0; k < evidence.size(); ++k) {
+    const int p = evidence[k].panel_a;
+    if (p != evidence[k].panel_b) continue;
+    for (Seam& s : self_seams(p, g.segs_a[k], bs[p], g.turns[p], opt)) {
+      g.self_cover[p].push_back(s.a);
+      g.self_cover[p].push_back(s.b);
       g.self.push_back(s);
     }
   }
-  g.sewn = sewn_cover(evidence, bs, g.corners, opt);
   return g;
+}
+
+// Clusters of evidence item k on panel A (side_b false) or B.
+std::vector<Cluster> side_clusters(const Prepared& g, const std::vector<PairEvidence>& evidence, size_t k, bool side_b,
+                                   const std::vector<Boundary>& bs, const ReconstructOptions& opt) {
+  const int panel = side_b ? evidence[k].panel_b : evidence[k].panel_a;
+  return cluster_segments(side_b ? g.segs_b[k] : g.segs_a[k], bs[panel], g.self_cover[panel], opt);
 }
 
 }  // namespace
@@ -552,11 +549,12 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
   const int np = static_cast<int>(pattern.panels.size());
   const Prepared g = prepare(pattern, bs, evidence, opt);
   std::vector<Seam> seams = g.self;
-  for (const PairEvidence& pe : evidence) {
+  for (size_t k = 0; k < evidence.size(); ++k) {
+    const PairEvidence& pe = evidence[k];
     if (pe.panel_a == pe.panel_b) continue;
     const Boundary& ba = bs[pe.panel_a];
     const Boundary& bb = bs[pe.panel_b];
-    const auto ca = side_clusters(pe.a, pe.panel_a, bs, g, opt), cb = side_clusters(pe.b, pe.panel_b, bs, g, opt);
+    const auto ca = side_clusters(g, evidence, k, false, bs, opt), cb = side_clusters(g, evidence, k, true, bs, opt);
     // Step 3: cluster matching (learned, or by length, shape and end geometry).
     for (auto [i, j] : assign_clusters(match_costs(ca, ba, g.sewn[pe.panel_a], cb, bb, g.sewn[pe.panel_b], opt))) {
       double ratio = std::max(ca[i].sewn, cb[j].sewn) / std::max(1e-9, std::min(ca[i].sewn, cb[j].sewn));
@@ -609,11 +607,12 @@ std::vector<MatchProblem> match_problems(const Pattern& pattern, const std::vect
     return o > 0.5 * side.length_cm;
   };
   std::vector<MatchProblem> out;
-  for (const PairEvidence& pe : evidence) {
+  for (size_t k = 0; k < evidence.size(); ++k) {
+    const PairEvidence& pe = evidence[k];
     if (pe.panel_a == pe.panel_b) continue;
     const Boundary& ba = bs[pe.panel_a];
     const Boundary& bb = bs[pe.panel_b];
-    const auto ca = side_clusters(pe.a, pe.panel_a, bs, g, opt), cb = side_clusters(pe.b, pe.panel_b, bs, g, opt);
+    const auto ca = side_clusters(g, evidence, k, false, bs, opt), cb = side_clusters(g, evidence, k, true, bs, opt);
     if (ca.size() * cb.size() <= 1) continue;
     MatchProblem mp;
     mp.features.assign(ca.size(), std::vector<MatchFeatures>(cb.size()));
