@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.h"
 #include "seamnet/core/error.h"
@@ -26,8 +27,10 @@ void register_eval_topology(CLI::App& eval) {
   auto json_out = std::make_shared<std::string>();
   auto limit = std::make_shared<int64_t>(0);
   auto threads = std::make_shared<int>(2);
+  auto panels_csv = std::make_shared<std::string>();
   t->add_option("--cache", *cache, "dataset cache folder or .snc file")->required();
   t->add_option("--model", *model, "topology model (seamnet train topology)")->required();
+  t->add_option("--panels-csv", *panels_csv, "also write every panel's true and predicted label with the probabilities (CSV)");
   t->add_option("--part", *part, "split part when --cache is a folder: val or train")->capture_default_str();
   t->add_option("--json", *json_out, "also write the scores as JSON");
   t->add_option("--limit", *limit, "evaluate only the first N garments");
@@ -39,7 +42,9 @@ void register_eval_topology(CLI::App& eval) {
     const std::string file = seamnet::train::cache_file(*cache, *part);
     const auto garments = seamnet::train::load_cache(file, *limit);
     if (garments.empty()) throw Error(file + ": no garments");
-    const auto s = seamnet::train::evaluate_topology(net, garments, true);
+    std::ostringstream rows;
+    const auto s = seamnet::train::evaluate_topology(net, garments, true, panels_csv->empty() ? nullptr : &rows);
+    if (!panels_csv->empty()) write_file_atomic(*panels_csv, rows.str());
     std::cout << *model << " on " << file << " (" << garments.size() << " garments)\n"
               << format_topology_scores(s);
     if (!json_out->empty()) {

@@ -59,6 +59,18 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
           pred = predictor(input, bin);
         }
         StitchCounts c = evaluate_stitches(bs, gt, pred, options.metrics);
+        const std::vector<raster::CanonicalBoundary> canon = raster::canonicalise(truth);
+        const std::vector<int> group = raster::congruent_panels(canon);
+        std::vector<int> perm;
+        parts[t].counts_interchangeable.add(
+            evaluate_stitches_interchangeable(bs, canon, group, gt, pred, options.metrics, &perm));
+        if (*std::max_element(group.begin(), group.end()) + 1 < static_cast<int>(group.size()))
+          ++parts[t].garments_with_congruent;
+        for (size_t k = 0; k < perm.size(); ++k)
+          if (perm[k] != static_cast<int>(k)) {
+            ++parts[t].garments_renamed;
+            break;
+          }
         parts[t].counts.add(c);
         parts[t].per_garment_f1.emplace_back(files[i], score(c).point_f1);
         ++parts[t].patterns;
@@ -73,6 +85,9 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
   StitchEvalResult out;
   for (const auto& p : parts) {
     out.counts.add(p.counts);
+    out.counts_interchangeable.add(p.counts_interchangeable);
+    out.garments_with_congruent += p.garments_with_congruent;
+    out.garments_renamed += p.garments_renamed;
     out.patterns += p.patterns;
     out.failures.insert(out.failures.end(), p.failures.begin(), p.failures.end());
     out.per_garment_f1.insert(out.per_garment_f1.end(), p.per_garment_f1.begin(), p.per_garment_f1.end());
@@ -100,6 +115,11 @@ std::string format_stitch_scores(const StitchEvalResult& r) {
   for (int t = 0; t < kNumSeamTypes; ++t)
     line("  %-20s %.4f  %.4f     %.4f  (%ld / %ld)\n", seam_type_name(static_cast<SeamType>(t)), s.type_recall[t],
          s.type_precision[t], s.type_f1[t], r.counts.type_gt[t], r.counts.type_pred[t]);
+  const StitchScores u = score(r.counts_interchangeable);
+  line("up to interchangeable panels (%d garments with congruent panels, %d renamed):\n",
+       r.garments_with_congruent, r.garments_renamed);
+  line("  point F1 %.4f (P %.4f R %.4f)  seam F1 %.4f  connectivity F1 %.4f  success %.4f\n", u.point_f1,
+       u.point_precision, u.point_recall, u.seam_f1, u.conn_f1, u.success_rate);
   for (const auto& [f, m] : r.failures) line("FAILED %s\n", m.c_str());
   return out;
 }
@@ -119,6 +139,14 @@ Json stitch_scores_json(const StitchEvalResult& r) {
   for (int t = 0; t < kNumSeamTypes; ++t)
     j["per_type"][seam_type_name(static_cast<SeamType>(t))] = {
         {"recall", s.type_recall[t]}, {"precision", s.type_precision[t]}, {"f1", s.type_f1[t]}};
+  const StitchScores u = score(r.counts_interchangeable);
+  j["interchangeable"] = {
+      {"point", {{"precision", u.point_precision}, {"recall", u.point_recall}, {"f1", u.point_f1}}},
+      {"seam", {{"precision", u.seam_precision}, {"recall", u.seam_recall}, {"f1", u.seam_f1}}},
+      {"connectivity", {{"precision", u.conn_precision}, {"recall", u.conn_recall}, {"f1", u.conn_f1}}},
+      {"success_rate", u.success_rate},
+      {"garments_with_congruent", r.garments_with_congruent},
+      {"garments_renamed", r.garments_renamed}};
   Json g = Json::object();
   for (const auto& [f, v] : r.per_garment_f1) g[f] = v;
   j["garments"] = g;

@@ -6,6 +6,8 @@
 #include <set>
 #include <tuple>
 
+#include "seamnet/core/error.h"
+
 namespace seamnet {
 namespace {
 
@@ -211,6 +213,81 @@ StitchCounts evaluate_stitches(const std::vector<Boundary>& bs, const std::vecto
   StitchScores s = score(c);
   c.garments_success = s.point_f1 >= opt.success_f1 ? 1 : 0;
   return c;
+}
+
+namespace {
+
+// Moves one side (interval `iv` on panel `from`) to panel `to`; returns whether its direction flips.
+bool move_side(BoundaryInterval& iv, const raster::CanonicalBoundary& from, const raster::CanonicalBoundary& to) {
+  iv = to.interval_to_stored(from.interval_from_stored(iv));
+  return from.reversed() != to.reversed();
+}
+
+}  // namespace
+
+std::vector<Seam> permute_seams(const std::vector<Seam>& seams, const std::vector<int>& perm,
+                                const std::vector<raster::CanonicalBoundary>& canonical) {
+  std::vector<Seam> out = seams;
+  for (Seam& s : out) {
+    const int a = s.panel_a, b = s.panel_b;
+    SEAMNET_CHECK(a >= 0 && b >= 0 && a < static_cast<int>(perm.size()) && b < static_cast<int>(perm.size()),
+                  "permute_seams: seam panel out of range");
+    if (perm[a] != a) {
+      s.panel_a = perm[a];
+      if (move_side(s.a, canonical[a], canonical[perm[a]])) {
+        // A's start is now the old end: u_a ↦ 1 − u_a, and B is read from its other end.
+        for (auto& k : s.knots) k = {1.0 - k.first, 1.0 - k.second};
+        std::reverse(s.knots.begin(), s.knots.end());
+        s.reversed = !s.reversed;
+      }
+    }
+    if (perm[b] != b) {
+      s.panel_b = perm[b];
+      // B's start is now the old end: the same u_b, read from the other end.
+      if (move_side(s.b, canonical[b], canonical[perm[b]])) s.reversed = !s.reversed;
+    }
+  }
+  return out;
+}
+
+StitchCounts evaluate_stitches_interchangeable(const std::vector<Boundary>& boundaries,
+                                               const std::vector<raster::CanonicalBoundary>& canonical,
+                                               const std::vector<int>& group, const std::vector<Seam>& truth,
+                                               const std::vector<Seam>& predicted,
+                                               const StitchMetricsOptions& options, std::vector<int>* perm_out) {
+  constexpr size_t kMaxGroup = 24;
+  const size_t n = boundaries.size();
+  SEAMNET_CHECK(canonical.size() == n && group.size() == n, "evaluate_stitches_interchangeable: "
+                                                                << n << " boundaries, " << canonical.size()
+                                                                << " canonical, " << group.size() << " groups");
+  std::vector<int> perm(n);
+  for (size_t i = 0; i < n; ++i) perm[i] = static_cast<int>(i);
+  StitchCounts best = evaluate_stitches(boundaries, truth, predicted, options);
+  auto right = [](const StitchCounts& c) { return c.point_gt_right + c.point_pred_right; };
+  std::map<int, std::vector<int>> members;
+  for (size_t i = 0; i < n; ++i) members[group[i]].push_back(static_cast<int>(i));
+  bool any = false;
+  for (const auto& [g, m] : members) any |= m.size() >= 2 && m.size() <= kMaxGroup;
+  for (int pass = 0; any && pass < 8; ++pass) {
+    bool improved = false;
+    for (const auto& [g, m] : members) {
+      if (m.size() < 2 || m.size() > kMaxGroup) continue;
+      for (size_t x = 0; x < m.size(); ++x)
+        for (size_t y = x + 1; y < m.size(); ++y) {
+          std::swap(perm[m[x]], perm[m[y]]);
+          const StitchCounts c = evaluate_stitches(boundaries, truth, permute_seams(predicted, perm, canonical), options);
+          if (right(c) > right(best)) {
+            best = c;
+            improved = true;
+          } else {
+            std::swap(perm[m[x]], perm[m[y]]);
+          }
+        }
+    }
+    if (!improved) break;
+  }
+  if (perm_out) *perm_out = perm;
+  return best;
 }
 
 }  // namespace seamnet

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
+#include <tuple>
 #include <vector>
+
+#include "seamnet/core/error.h"
 
 namespace seamnet {
 namespace {
@@ -171,6 +175,53 @@ int label_from_name(const Pattern& pattern, int index) {
     return skirt_label();
   }
   return kUnknownLabel;
+}
+
+std::vector<int> decode_labels(const std::vector<std::vector<float>>& probabilities, const std::vector<int>& group) {
+  SEAMNET_CHECK(probabilities.size() == group.size(),
+                "decode_labels: " << probabilities.size() << " probability rows for " << group.size() << " panels");
+  const size_t n = group.size();
+  std::vector<int> labels(n, kUnknownLabel);
+  std::map<int, std::vector<size_t>> members;
+  for (size_t i = 0; i < n; ++i) members[group[i]].push_back(i);
+  for (const auto& [g, idx] : members) {
+    const size_t classes = probabilities[idx[0]].size();
+    SEAMNET_CHECK(classes > 0, "decode_labels: panel " << idx[0] << " has no label probabilities");
+    std::vector<double> mean(classes, 0.0);
+    for (size_t i : idx) {
+      SEAMNET_CHECK(probabilities[i].size() == classes,
+                    "decode_labels: panel " << i << " has " << probabilities[i].size() << " probabilities, expected "
+                                            << classes);
+      for (size_t c = 0; c < classes; ++c) mean[c] += probabilities[i][c] / static_cast<double>(idx.size());
+    }
+    // Quotas by largest remainder.
+    const double k = static_cast<double>(idx.size());
+    std::vector<int> quota(classes, 0);
+    int placed = 0;
+    std::vector<std::pair<double, size_t>> remainder;
+    for (size_t c = 0; c < classes; ++c) {
+      const double share = k * mean[c];
+      quota[c] = static_cast<int>(std::floor(share + 1e-9));
+      placed += quota[c];
+      remainder.emplace_back(share - quota[c], c);
+    }
+    std::stable_sort(remainder.begin(), remainder.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (size_t r = 0; placed < static_cast<int>(idx.size()) && r < remainder.size(); ++r, ++placed)
+      ++quota[remainder[r].second];
+    // Hand the quotas to panels, most probable (panel, label) first.
+    std::vector<std::tuple<float, size_t, size_t>> offers;  // (p, panel, label)
+    for (size_t i : idx)
+      for (size_t c = 0; c < classes; ++c) offers.emplace_back(probabilities[i][c], i, c);
+    std::stable_sort(offers.begin(), offers.end(),
+                     [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
+    for (const auto& [p, i, c] : offers)
+      if (labels[i] == kUnknownLabel && quota[c] > 0) {
+        labels[i] = static_cast<int>(c);
+        --quota[c];
+      }
+  }
+  return labels;
 }
 
 }  // namespace seamnet

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "seamnet/core/error.h"
+#include "seamnet/pattern/labels.h"
 #include "seamnet/reconstruct/matcher.h"
 #include "seamnet/reconstruct/stitch_writer.h"
 #include "seamnet/seams/seam.h"
@@ -174,10 +175,14 @@ Prediction Predictor::predict(const Pattern& pattern) const {
   const torch::Tensor label_probs = torch::softmax(t.label_logits, 1);
   const torch::Tensor conn = torch::sigmoid(t.conn_logits);
   out.connectivity.assign(static_cast<size_t>(n), std::vector<double>(static_cast<size_t>(n), 0.0));
+  // Labels: interchangeable panels (identical inputs, e.g. the two cuffs) are decided together.
+  const torch::Tensor lp = label_probs.contiguous();
+  const int64_t num_labels = lp.size(1);
+  std::vector<std::vector<float>> rows(static_cast<size_t>(n));
+  for (int64_t i = 0; i < n; ++i) rows[i].assign(lp.data_ptr<float>() + i * num_labels, lp.data_ptr<float>() + (i + 1) * num_labels);
+  out.labels = decode_labels(rows, raster::interchangeable_panels(in1));
   for (int64_t i = 0; i < n; ++i) {
-    const int64_t best = label_probs[i].argmax().item<int64_t>();
-    out.labels.push_back(static_cast<int>(best));
-    out.label_confidence.push_back(label_probs[i][best].item<double>());
+    out.label_confidence.push_back(rows[i][static_cast<size_t>(out.labels[i])]);
     for (int64_t j = 0; j < n; ++j) out.connectivity[i][j] = i == j ? 0.0 : conn[i][j].item<double>();
   }
 

@@ -500,6 +500,47 @@ BoundaryInterval CanonicalBoundary::interval_from_stored(const BoundaryInterval&
   return out;
 }
 
+BoundaryInterval CanonicalBoundary::interval_to_stored(const BoundaryInterval& canonical) const {
+  const double L = length(), S = stored_length_;
+  if (canonical.length_cm >= L * (1 - 1e-9)) return {to_stored(canonical.start_cm), S};
+  const double a = to_stored(canonical.start_cm), b = to_stored(canonical.start_cm + canonical.length_cm);
+  BoundaryInterval out;
+  out.start_cm = reversed_ ? b : a;
+  out.length_cm = std::fmod(reversed_ ? a - b : b - a, S);
+  if (out.length_cm < 0) out.length_cm += S;
+  const double expected = canonical.length_cm * S / L;
+  if (out.length_cm - expected > 0.5 * S) out.length_cm -= S;
+  if (expected - out.length_cm > 0.5 * S) out.length_cm += S;
+  out.length_cm = std::clamp(out.length_cm, 0.0, S);
+  if (S - out.start_cm < 1e-9 * std::max(1.0, S)) out.start_cm = 0;
+  return out;
+}
+
+std::vector<int> congruent_panels(const std::vector<CanonicalBoundary>& panels, double tol_cm) {
+  constexpr int kSamples = 128;
+  const size_t n = panels.size();
+  std::vector<std::vector<Vec2>> shape(n);
+  for (size_t i = 0; i < n; ++i) {
+    const double L = panels[i].length();
+    const Vec2 origin = panels[i].point_at(0);
+    for (int k = 0; k < kSamples; ++k) shape[i].push_back(panels[i].point_at(L * k / kSamples) - origin);
+  }
+  std::vector<int> group(n, -1);
+  int next = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (group[i] >= 0) continue;
+    group[i] = next;
+    for (size_t j = i + 1; j < n; ++j) {
+      if (group[j] >= 0 || std::abs(panels[i].length() - panels[j].length()) > tol_cm) continue;
+      bool same = true;
+      for (int k = 0; k < kSamples && same; ++k) same = (shape[i][k] - shape[j][k]).norm() <= tol_cm;
+      if (same) group[j] = next;
+    }
+    ++next;
+  }
+  return group;
+}
+
 CanonicalBoundary CanonicalBoundary::transformed(double scale, double angle_rad, bool mirror_x) const {
   CanonicalBoundary out = *this;
   for (CanonicalPiece& p : out.pieces_) p.curve = p.curve.transformed(scale, angle_rad, Vec2::Zero(), mirror_x);

@@ -262,6 +262,16 @@ Split read_split(const std::string& path) { return parse_split(read_text_file(pa
 
 // --- Records --------------------------------------------------------------------------------------
 
+std::vector<int> interchangeable_panels(const CachedGarment& g) {
+  return group_panels(g.panel_count(), [&](int i, int j) {
+    const CachedPanel& a = g.panels[i];
+    const CachedPanel& b = g.panels[j];
+    return same_descriptors(a.descriptors.data(), b.descriptors.data(), kNumDescriptors) &&
+           a.mask_bits == b.mask_bits && a.boundary_bits == b.boundary_bits && a.uniform_bits == b.uniform_bits &&
+           a.tangent == b.tangent && a.distance == b.distance;
+  });
+}
+
 CachedGarment encode_garment(const GarmentInput& in, const std::string& id, const std::string& type) {
   SEAMNET_CHECK(!in.panels.empty(), "garment '" << id << "' has no panels");
   CachedGarment g;

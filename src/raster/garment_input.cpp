@@ -1,6 +1,7 @@
 #include "seamnet/raster/garment_input.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "seamnet/core/error.h"
@@ -62,6 +63,41 @@ GarmentInput build_garment_input(const Pattern& pattern, const GarmentInputOptio
 std::vector<uint8_t> seam_image(const GarmentInput& input, const SeamTarget& target) {
   const PanelInput& p = input.panels.at(target.panel);
   return draw_intervals(p.raster, target.intervals, p.boundary.length());
+}
+
+std::vector<int> group_panels(int n, const std::function<bool(int, int)>& same) {
+  std::vector<int> group(static_cast<size_t>(n), -1);
+  int next = 0;
+  for (int i = 0; i < n; ++i) {
+    if (group[i] >= 0) continue;
+    group[i] = next;
+    for (int j = i + 1; j < n; ++j)
+      if (group[j] < 0 && same(i, j)) group[j] = next;
+    ++next;
+  }
+  return group;
+}
+
+bool same_descriptors(const float* a, const float* b, int n) {
+  for (int k = 0; k < n; ++k)
+    if (std::abs(a[k] - b[k]) > 1e-6f * std::max(std::abs(a[k]), std::abs(b[k]))) return false;
+  return true;
+}
+
+std::vector<int> interchangeable_panels(const GarmentInput& input) {
+  return group_panels(input.panel_count(), [&](int i, int j) {
+    const PanelRaster& a = input.panels[i].raster;
+    const PanelRaster& b = input.panels[j].raster;
+    const PanelDescriptors& da = a.descriptors;
+    const PanelDescriptors& db = b.descriptors;
+    const float va[] = {static_cast<float>(da.perimeter_cm), static_cast<float>(da.area_cm2),
+                        static_cast<float>(da.width_cm), static_cast<float>(da.height_cm),
+                        static_cast<float>(da.scale_px_per_cm)};
+    const float vb[] = {static_cast<float>(db.perimeter_cm), static_cast<float>(db.area_cm2),
+                        static_cast<float>(db.width_cm), static_cast<float>(db.height_cm),
+                        static_cast<float>(db.scale_px_per_cm)};
+    return a.res_px == b.res_px && same_descriptors(va, vb, kNumDescriptors) && a.channels == b.channels;
+  });
 }
 
 }  // namespace seamnet::raster

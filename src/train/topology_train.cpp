@@ -15,6 +15,7 @@
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
 #include "seamnet/nn/runtime.h"
+#include "seamnet/pattern/labels.h"
 #include "seamnet/train/checkpoint.h"
 #include "seamnet/train/progress.h"
 
@@ -80,20 +81,44 @@ std::string cache_file(const std::string& path, const std::string& part) {
 
 TopologyMetrics::Scores evaluate_topology(nn::TopologyNet& net,
                                           const std::vector<raster::CachedGarment>& garments,
-                                          bool progress) {
+                                          bool progress, std::ostream* panels_csv) {
   torch::NoGradGuard no_grad;
   const bool was_training = net->is_training();
   net->eval();
   TopologyMetrics metrics(static_cast<int>(net->options.num_labels()));
   ProgressBar bar("eval", static_cast<int64_t>(garments.size()), "garments", progress);
+  const int64_t num_labels = net->options.num_labels();
+  if (panels_csv) {
+    *panels_csv << "garment,panel,label,predicted,p_predicted";
+    for (int64_t c = 0; c < num_labels; ++c) *panels_csv << ",p_" << label_key(static_cast<int>(c));
+    *panels_csv << "\n";
+  }
   for (size_t k = 0; k < garments.size(); ++k) {
     const TopologySample s = topology_sample(garments[k]);
     const nn::TopologyOutput out = net->forward(s.inputs.images, s.inputs.descriptors, s.inputs.pair_features);
     const torch::Tensor pred = out.label_logits.argmax(1);
     const torch::Tensor prob = torch::sigmoid(out.conn_logits);
     const int64_t n = s.labels.size(0);
+    const torch::Tensor label_prob = torch::softmax(out.label_logits, 1).contiguous();
+    // Interchangeable panels decided together (what seamnet predict outputs): LA~, LA*, ceilings.
+    const std::vector<int> group = raster::interchangeable_panels(garments[k]);
+    std::vector<std::vector<float>> rows(static_cast<size_t>(n));
+    std::vector<int> truth(static_cast<size_t>(n));
     for (int64_t i = 0; i < n; ++i) {
-      metrics.add_label(static_cast<int>(s.labels[i].item<int64_t>()), static_cast<int>(pred[i].item<int64_t>()));
+      const float* p = label_prob.data_ptr<float>() + i * num_labels;
+      rows[i].assign(p, p + num_labels);
+      truth[i] = static_cast<int>(s.labels[i].item<int64_t>());
+    }
+    metrics.add_garment_symmetry(group, truth, decode_labels(rows, group), garments[k].connectivity);
+    for (int64_t i = 0; i < n; ++i) {
+      const int64_t p = pred[i].item<int64_t>();
+      if (panels_csv) {
+        *panels_csv << garments[k].id << ',' << i << ',' << s.labels[i].item<int64_t>() << ',' << p << ','
+                    << label_prob[i][p].item<float>();
+        for (int64_t c = 0; c < num_labels; ++c) *panels_csv << ',' << label_prob[i][c].item<float>();
+        *panels_csv << '\n';
+      }
+      metrics.add_label(static_cast<int>(s.labels[i].item<int64_t>()), static_cast<int>(p));
       for (int64_t j = i + 1; j < n; ++j)
         metrics.add_pair(prob[i][j].item<float>(), s.connectivity[i][j].item<float>() > 0.5f);
     }

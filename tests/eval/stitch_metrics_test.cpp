@@ -109,5 +109,61 @@ TEST(SeamIntervals, OverlapAndCoverOnALoop) {
   EXPECT_FALSE(interval_covers({8, 4}, 2.5, 10));
 }
 
+// Interchangeable panels. A, B, C are ccw 10 cm squares, D a clockwise one at (0, 24): all four
+// congruent. The ground truth sews A's right edge to B's left edge (the Fixture seam); the
+// prediction sews D's right edge instead — stored [20, 30] on the clockwise square, running down
+// from D's top right corner, so its start meets B's start (12, 10): not reversed.
+TEST(StitchMetrics, CongruentPanelsAreInterchangeable) {
+  Fixture f;
+  f.p.panels.push_back(rect("D", 0, 24, 10, 10, /*clockwise=*/true));
+  f.bs = make_boundaries(f.p);
+  const auto canon = raster::canonicalise(f.p);
+  const auto group = raster::congruent_panels(canon);
+  EXPECT_EQ(group, (std::vector<int>{0, 0, 0, 0}));
+  Seam pred = f.gt;
+  pred.panel_a = 3;
+  pred.a = {20, 10};
+  pred.reversed = false;
+  EXPECT_DOUBLE_EQ(score(evaluate_stitches(f.bs, {f.gt}, {pred})).point_recall, 0.0);
+  std::vector<int> perm;
+  const StitchScores s =
+      score(evaluate_stitches_interchangeable(f.bs, canon, group, {f.gt}, {pred}, {}, &perm));
+  EXPECT_DOUBLE_EQ(s.point_recall, 1.0);
+  EXPECT_DOUBLE_EQ(s.point_precision, 1.0);
+  EXPECT_DOUBLE_EQ(s.seam_f1, 1.0);
+  EXPECT_DOUBLE_EQ(s.conn_f1, 1.0);
+  EXPECT_EQ(perm[3], 0);  // D is read as A
+  // The renamed seam is the ground truth seam itself.
+  const Seam back = permute_seams({pred}, perm, canon)[0];
+  EXPECT_EQ(back.panel_a, 0);
+  EXPECT_NEAR(back.a.start_cm, 10, 1e-9);
+  EXPECT_NEAR(back.a.length_cm, 10, 1e-9);
+  EXPECT_TRUE(back.reversed);
+}
+
+TEST(StitchMetrics, MovingTheSecondSideToAnOppositeLoopFlipsOnlyTheDirection) {
+  // B replaced by a clockwise copy E at (24, 0): B's left edge [30, 40] (down) is E's left edge
+  // [0, 10] (up), so the seam A–E joins starts: not reversed.
+  Fixture f;
+  f.p.panels.push_back(rect("E", 24, 0, 10, 10, /*clockwise=*/true));
+  f.bs = make_boundaries(f.p);
+  const auto canon = raster::canonicalise(f.p);
+  const Seam moved = permute_seams({f.gt}, {0, 3, 2, 1}, canon)[0];
+  EXPECT_EQ(moved.panel_b, 3);
+  EXPECT_NEAR(moved.b.start_cm, 0, 1e-9);
+  EXPECT_NEAR(moved.b.length_cm, 10, 1e-9);
+  EXPECT_FALSE(moved.reversed);
+  // Same stitch, shifted by E − B = (12, 0): A's (10, y) meets E's (24, y).
+  const StitchScores s = score(evaluate_stitches_interchangeable(f.bs, canon, raster::congruent_panels(canon),
+                                                                   {f.gt}, {moved}));
+  EXPECT_DOUBLE_EQ(s.point_f1, 1.0);
+}
+
+TEST(StitchMetrics, DifferentShapesAreNotInterchangeable) {
+  Pattern p;
+  p.panels = {rect("A", 0, 0, 10, 10), rect("B", 0, 0, 10, 10.5), rect("C", 30, 30, 10, 10, true)};
+  EXPECT_EQ(raster::congruent_panels(raster::canonicalise(p)), (std::vector<int>{0, 1, 0}));
+}
+
 }  // namespace
 }  // namespace seamnet

@@ -10,7 +10,9 @@
 #include <numeric>
 
 #include "seamnet/io/garmentcode.h"
+#include "seamnet/raster/dataset.h"
 #include "seamnet/raster/garment_input.h"
+#include "test_patterns.h"
 
 namespace seamnet::raster {
 namespace {
@@ -287,6 +289,28 @@ TEST(RasterGarment, TargetsCanBeSwitchedOff) {
   EXPECT_TRUE(g.targets.labels.empty());
   EXPECT_TRUE(g.targets.seams.empty());
   EXPECT_EQ(g.pairs.size(), 9u);
+}
+
+// Identical cuffs (a rectangle and a translated, clockwise copy) are interchangeable; a chiral
+// triangle and its mirror image are not (the network can tell left from right), nor is a
+// rectangle 2 mm taller. The cache form groups the same way.
+TEST(RasterGarment, InterchangeablePanelsAreTheIdenticalOnes) {
+  Pattern p;
+  p.panels = {testing_patterns::rect("cuff_a", 0, 0, 20, 6),
+              testing_patterns::polygon("tri", {{0, 0}, {10, 0}, {3, 8}}),
+              testing_patterns::rect("cuff_b", 40, 17, 20, 6, /*clockwise=*/true),
+              testing_patterns::polygon("tri_mirror", {{50, 0}, {47, 8}, {40, 0}}),
+              testing_patterns::rect("taller", 0, 30, 20, 6.2)};
+  GarmentInputOptions o;
+  o.raster.res_px = 32;
+  o.raster.samples = 64;
+  o.targets = false;
+  const GarmentInput in = build_garment_input(p, o);
+  const std::vector<int> expected = {0, 1, 0, 2, 3};
+  EXPECT_EQ(interchangeable_panels(in), expected);
+  o.targets = true;
+  const CachedGarment cached = encode_garment(build_garment_input(p, o), "g", "t");
+  EXPECT_EQ(interchangeable_panels(cached), expected);
 }
 
 }  // namespace

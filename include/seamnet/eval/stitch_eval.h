@@ -17,6 +17,11 @@ using SeamPredictor = std::function<std::vector<Seam>(const Pattern& pattern, co
 
 struct StitchEvalResult {
   StitchCounts counts;
+  /// The same predictions scored up to interchangeable panels (evaluate_stitches_interchangeable
+  /// with raster::congruent_panels of the ground truth), and how many garments had congruent
+  /// panels / were scored under a renaming other than the identity.
+  StitchCounts counts_interchangeable;
+  int garments_with_congruent = 0, garments_renamed = 0;
   int patterns = 0;
   std::vector<std::pair<std::string, std::string>> failures;  ///< file, message
   std::vector<std::pair<std::string, double>> per_garment_f1;  ///< file, point F1

@@ -20,6 +20,7 @@
 #include <array>
 #include <vector>
 
+#include "seamnet/raster/canonical.h"
 #include "seamnet/seams/seam.h"
 
 namespace seamnet {
@@ -67,5 +68,27 @@ StitchScores score(const StitchCounts& counts);
 /// per-type precision.
 StitchCounts evaluate_stitches(const std::vector<Boundary>& boundaries, const std::vector<Seam>& truth,
                                const std::vector<Seam>& predicted, const StitchMetricsOptions& options = {});
+
+/// Predicted seams with panel p renamed perm[p] (a permutation of panel indices within groups of
+/// congruent panels, raster::congruent_panels): every side on a moved panel keeps its canonical
+/// positions σ on the new panel (so the same stretch of the same shape), and where the two
+/// panels' stored loops run opposite ways the side's direction and the knots are flipped so that
+/// the seam still joins the same points.
+std::vector<Seam> permute_seams(const std::vector<Seam>& seams, const std::vector<int>& perm,
+                                const std::vector<raster::CanonicalBoundary>& canonical);
+
+/// evaluate_stitches up to interchangeable panels. Congruent panels (`group`, as from
+/// congruent_panels) are the same piece of fabric: which of two identical cuffs the file sews to
+/// the left sleeve, or which of twelve equal gores to which, is not in the pattern. This scores
+/// the predicted seams under the renaming of congruent panels that agrees best with the ground
+/// truth (right point samples, recall + precision side): hill climbing over swaps within each
+/// group (groups of up to 24 panels), from the identity, until no swap helps. `perm_out` (optional)
+/// receives the renaming. With no group of two or more it is evaluate_stitches.
+StitchCounts evaluate_stitches_interchangeable(const std::vector<Boundary>& boundaries,
+                                               const std::vector<raster::CanonicalBoundary>& canonical,
+                                               const std::vector<int>& group, const std::vector<Seam>& truth,
+                                               const std::vector<Seam>& predicted,
+                                               const StitchMetricsOptions& options = {},
+                                               std::vector<int>* perm_out = nullptr);
 
 }  // namespace seamnet

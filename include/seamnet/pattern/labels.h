@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "seamnet/pattern/pattern.h"
 
@@ -44,5 +45,15 @@ int facing_sign(const Panel& panel);
 /// Ground-truth label of panel `index` from its name (and, where the name is silent about
 /// front/back, its 3D facing). kUnknownLabel when no rule applies.
 int label_from_name(const Pattern& pattern, int index);
+
+/// Labels from per-panel label probabilities (probabilities[i][c], rows summing to 1), deciding
+/// interchangeable panels together (group ids as from raster::interchangeable_panels). Identical
+/// panels get identical probabilities, so per-panel argmax would call both cuffs of a shirt
+/// "left sleeve"; instead each group of k panels gets its labels in proportion to the group's
+/// mean probabilities: quota ⌊k·p̄_c⌋ per label, the remaining places to the largest remainders
+/// k·p̄_c − ⌊k·p̄_c⌋ (ties: the lower label), so two cuffs at p̄ ≈ (½ left, ½ right) become one left
+/// and one right. Within a group the labels go to panels by their own probabilities (largest
+/// first). A group of one is plain argmax. Throws seamnet::Error on mismatched sizes.
+std::vector<int> decode_labels(const std::vector<std::vector<float>>& probabilities, const std::vector<int>& group);
 
 }  // namespace seamnet

@@ -59,7 +59,7 @@ struct PredictorOptions {
 };
 
 struct Prediction {
-  std::vector<int> labels;                        ///< #N argmax labels
+  std::vector<int> labels;                        ///< #N labels (decode_labels: argmax; interchangeable panels together)
   std::vector<double> label_confidence;           ///< #N their probabilities
   std::vector<std::vector<double>> connectivity;  ///< #N × #N
   std::vector<std::pair<int, int>> candidate_pairs;  ///< unordered, a ≤ b

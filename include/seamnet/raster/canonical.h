@@ -113,6 +113,8 @@ class CanonicalBoundary {
   /// A stored-loop interval (runs forward from start_cm) as a canonical one (runs clockwise from
   /// start_cm, in σ). A whole-loop interval stays whole.
   BoundaryInterval interval_from_stored(const BoundaryInterval& stored) const;
+  /// The inverse: a canonical interval as a stored-loop one (runs forward from start_cm).
+  BoundaryInterval interval_to_stored(const BoundaryInterval& canonical) const;
 
   /// The same boundary under p ↦ scale·R(angle)·M(p), M = (x ↦ −x) when `mirror_x`; re-oriented
   /// and re-started (the start is "the highest corner" in the new frame). Stored ranges are kept.
@@ -137,6 +139,12 @@ class CanonicalBoundary {
 
 /// One CanonicalBoundary per panel, in pattern order.
 std::vector<CanonicalBoundary> canonicalise(const Pattern& pattern, const CanonOptions& options = {});
+
+/// Panels that are translated copies of each other: equal lengths and, sampled at 128 equal-σ
+/// points from the canonical start, the same points up to one translation, all within `tol_cm`.
+/// Their canonical positions σ then name corresponding points, so a seam moves from one to the
+/// other by σ alone. Group id per panel (0, 1, … in order of first appearance).
+std::vector<int> congruent_panels(const std::vector<CanonicalBoundary>& panels, double tol_cm = 0.05);
 
 /// Tries to join curve `a` and the curve `b` that starts where `a` ends into one curve of the same
 /// kind (see the file comment for the rules). Returns false when they are not one curve continuing.

@@ -99,6 +99,10 @@ struct CachedGarment {
   std::array<float, features::kNumPairFeatures> edge_features(int i, int j) const;
 };
 
+/// interchangeable_panels (garment_input.h) on cached panels: equal descriptors and identical
+/// stored images (mask, boundary, uniform mask, tangents, distances).
+std::vector<int> interchangeable_panels(const CachedGarment& g);
+
 /// Packs a GarmentInput (with targets) into cache form.
 CachedGarment encode_garment(const GarmentInput& input, const std::string& id, const std::string& type);
 /// Record bytes and back. `where` names the record in error messages.

@@ -12,6 +12,7 @@
 /// by draw_intervals, or as S-sample masks by sample_mask.
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "seamnet/features/pair_features.h"
@@ -69,5 +70,17 @@ GarmentInput build_garment_input(const Pattern& pattern, const GarmentInputOptio
 
 /// Seam indicator image of one target: #R·R, 1 on A's boundary pixels sewn to B.
 std::vector<uint8_t> seam_image(const GarmentInput& input, const SeamTarget& target);
+
+/// Interchangeable panels: panels of one garment whose inputs are identical — the same images
+/// (every channel, bit for bit) and the same descriptors (within 1e-6 relative). Their pair
+/// features to every other panel are then identical too, so no permutation-equivariant model can
+/// tell them apart: the two cuffs of a symmetric shirt, the equal gores of a flared skirt. Which
+/// of them the ground truth calls "left" (or which gore it sews to which) is a file artefact.
+/// Returns a group id per panel: 0, 1, … in order of first appearance; singletons get their own id.
+std::vector<int> interchangeable_panels(const GarmentInput& input);
+/// The grouping behind both overloads: `same(i, j)` must be an equivalence (i < j is asked).
+std::vector<int> group_panels(int n, const std::function<bool(int, int)>& same);
+/// Descriptor equality used by interchangeable_panels (relative 1e-6, per value).
+bool same_descriptors(const float* a, const float* b, int n);
 
 }  // namespace seamnet::raster

@@ -14,6 +14,7 @@
 /// floating-point nondeterminism of multi-threaded kernels).
 
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -71,9 +72,11 @@ struct TopologyTrainResult {
 
 TopologyTrainResult train_topology(const TopologyTrainOptions& options);
 
-/// Runs the net (eval mode, full graphs, no gradients) over garments and scores it.
+/// Runs the net (eval mode, full graphs, no gradients) over garments and scores it. With
+/// `panels_csv`, also writes one row per panel: garment id, panel index (file order), true label,
+/// predicted label, its probability, and the probability of every label (for error analysis).
 TopologyMetrics::Scores evaluate_topology(nn::TopologyNet& net,
                                           const std::vector<raster::CachedGarment>& garments,
-                                          bool progress = false);
+                                          bool progress = false, std::ostream* panels_csv = nullptr);
 
 }  // namespace seamnet::train
