@@ -3,6 +3,7 @@
 // a dense worst case: near-identical panels make most pairs candidates; SEAMNET_BENCH_PATTERN picks a
 // real pattern). Items are panels. Threads: SEAMNET_BENCH_THREADS (default 2).
 // Models: SEAMNET_MODELS (default <source>/models); the benchmark is skipped when they are absent.
+// SEAMNET_BENCH_MAX_PARTNERS sets PredictorOptions::max_partners (default: the predictor's default).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -41,13 +42,27 @@ void BM_Predict(benchmark::State& state) {
   PredictorOptions o;
   o.topology_model = dir + "/topology.pt";
   o.seam_model = dir + "/seam.pt";
+  if (const char* k = std::getenv("SEAMNET_BENCH_MAX_PARTNERS")) o.max_partners = std::atoi(k);
   if (!std::filesystem::exists(o.topology_model) || !std::filesystem::exists(o.seam_model)) {
     state.SkipWithError(("no models in " + dir).c_str());
     return;
   }
   Predictor predictor(o);
   const Pattern p = bench_pattern();
-  for (auto _ : state) benchmark::DoNotOptimize(predictor.predict(p));
+  double s1 = 0, s2 = 0, rec = 0, pairs = 0;
+  for (auto _ : state) {
+    Prediction r = predictor.predict(p);
+    s1 += r.seconds_stage1;
+    s2 += r.seconds_stage2;
+    rec += r.seconds_reconstruct;
+    pairs = static_cast<double>(r.candidate_pairs.size());
+    benchmark::DoNotOptimize(r);
+  }
+  const double it = static_cast<double>(state.iterations());
+  state.counters["stage1_ms"] = 1e3 * s1 / it;
+  state.counters["stage2_ms"] = 1e3 * s2 / it;
+  state.counters["reconstruct_ms"] = 1e3 * rec / it;
+  state.counters["candidate_pairs"] = pairs;
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(p.panels.size()));
   state.counters["panels"] = static_cast<double>(p.panels.size());
 }

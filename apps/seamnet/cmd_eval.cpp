@@ -114,6 +114,8 @@ void register_eval(CLI::App& app) {
   auto resample = std::make_shared<double>(0.0);
   auto conn_threshold = std::make_shared<double>(PredictorOptions().connectivity_threshold);
   auto self_min = std::make_shared<double>(PredictorOptions().self_pair_min_confidence);
+  auto max_partners = std::make_shared<int>(PredictorOptions().max_partners);
+  st->add_option("--max-partners", *max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
   st->add_option("--models", *models, "folder with topology.pt and seam.pt (without --oracle)")->capture_default_str();
   st->add_option("--threshold", *conn_threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
   st->add_option("--self-min", *self_min, "minimum confidence of a self-pair map (darts)")->capture_default_str();
@@ -126,7 +128,7 @@ void register_eval(CLI::App& app) {
   st->add_option("--min-segment-cm", *min_segment, "reconstruction: drop sewn runs shorter than this")->capture_default_str();
   st->add_flag("--no-exclusive", *inclusive, "let several maps of a panel claim one boundary sample (ablation)");
   st->add_option("--resample-cm", *resample, "resample the boundaries into straight pieces first (robustness)");
-  st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min, inclusive, min_segment, matcher, geometric]() {
+  st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min, inclusive, min_segment, matcher, geometric, max_partners]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
     std::string matcher_file = *matcher;
@@ -141,6 +143,7 @@ void register_eval(CLI::App& app) {
       po.resample_cm = *resample;
       po.connectivity_threshold = *conn_threshold;
       po.self_pair_min_confidence = *self_min;
+      po.max_partners = *max_partners;
       po.exclusive_samples = !*inclusive;
       po.reconstruct.min_segment_cm = *min_segment;
       po.matcher_model = matcher_file;

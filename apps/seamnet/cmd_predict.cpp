@@ -46,6 +46,7 @@ struct Args {
   bool want_svg = false, want_png = false, quiet = false;
   int threads = 2;
   double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
+  int max_partners = PredictorOptions().max_partners;
   LoadOptions load;
 };
 
@@ -97,6 +98,7 @@ void register_predict(CLI::App& app) {
   cmd->add_option("--png", a->png, "PNG preview (one input: its path; batch: flag)")->expected(0, 1);
   cmd->add_option("--models", a->models, "folder with topology.pt and seam.pt (default: the shipped models)");
   cmd->add_option("--threshold", a->threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
+  cmd->add_option("--max-partners", a->max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
   cmd->add_option("--resample-cm", a->resample_cm, "resample boundaries into straight pieces of this length first");
   cmd->add_option("-j,--threads", a->threads, "worker threads")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_option("--format", a->load.format, "input format (json, dxf, svg); default: from the extension");
@@ -136,6 +138,7 @@ void register_predict(CLI::App& app) {
     po.topology_model = (fs::path(dir) / "topology.pt").string();
     po.seam_model = (fs::path(dir) / "seam.pt").string();
     po.connectivity_threshold = a->threshold;
+    po.max_partners = a->max_partners;
     po.resample_cm = a->resample_cm;
     if (fs::exists(fs::path(dir) / "matcher.json")) po.matcher_model = (fs::path(dir) / "matcher.json").string();
     const int workers = batch ? std::min<int>(a->threads, static_cast<int>(files.size())) : 1;

@@ -511,6 +511,25 @@ torch::Tensor SeamNetImpl::pair_codes(const SeamEncoding& encoding, const torch:
       torch::cat({encoding.nodes.index_select(0, a), encoding.nodes.index_select(0, b)}, 1));
 }
 
+namespace {
+
+// Without gradients, per-pair work runs in chunks of this many pairs: the decoders' activations
+// for all candidate pairs at once outgrow the CPU caches and made stage 2 superlinear in the pair
+// count (bench/predict_bench, 20 panels, 86 candidates incl. 20 self pairs: stage 2 1.64 s in one
+// batch, 0.38 s in chunks of 16, one thread beside a training run). Each pair is decoded on its
+// own, so chunking changes no value.
+constexpr int64_t kInferenceChunk = 16;
+
+template <typename F>
+torch::Tensor per_pair_chunks(int64_t p, F&& run) {
+  if (torch::GradMode::is_enabled() || p <= kInferenceChunk) return run(0, p);
+  std::vector<torch::Tensor> parts;
+  for (int64_t s = 0; s < p; s += kInferenceChunk) parts.push_back(run(s, std::min(kInferenceChunk, p - s)));
+  return torch::cat(parts, 0);
+}
+
+}  // namespace
+
 SeamOutput SeamNetImpl::forward_encoded(const SeamEncoding& encoding, const torch::Tensor& boundary,
                                         const torch::Tensor& pairs) {
   TORCH_CHECK(!encoding.levels.empty() && encoding.nodes.defined(), "SeamNet: empty encoding");
@@ -522,12 +541,17 @@ SeamOutput SeamNetImpl::forward_encoded(const SeamEncoding& encoding, const torc
   const torch::Tensor on_boundary = pair_boundary(boundary, source, n, r).to(device);
 
   const torch::Tensor f_s0 = pair_codes(encoding, pairs_d);
-  torch::Tensor initial = masked(d0_->forward(f_s0, encoding.levels, source), on_boundary);
+  const int64_t p = pairs_d.size(0);
+  torch::Tensor initial = masked(per_pair_chunks(p, [&](int64_t s, int64_t len) {
+                                   return d0_->forward(f_s0.narrow(0, s, len), encoding.levels, source.narrow(0, s, len));
+                                 }),
+                                 on_boundary);
 
   const torch::Tensor p0 = torch::sigmoid(initial);
   const torch::Tensor j = complement_maps(p0, pairs_d, n);
+  const torch::Tensor context_in = torch::stack({p0, j, on_boundary.to(p0.dtype())}, /*dim=*/1);
   const torch::Tensor g =
-      context_->forward(torch::stack({p0, j, on_boundary.to(p0.dtype())}, /*dim=*/1));
+      per_pair_chunks(p, [&](int64_t s, int64_t len) { return context_->forward(context_in.narrow(0, s, len)); });
   torch::Tensor edges = torch::cat({f_s0, g, g.index_select(0, reverse)}, 1);  // f_e0
 
   torch::Tensor h = encoding.nodes;
@@ -537,7 +561,10 @@ SeamOutput SeamNetImpl::forward_encoded(const SeamEncoding& encoding, const torc
     edges = next.edges;
   }
   const torch::Tensor f_s1 = seam_mlp_->forward(edges);
-  torch::Tensor logits = masked(d1_->forward(f_s1, encoding.levels, source), on_boundary);
+  torch::Tensor logits = masked(per_pair_chunks(p, [&](int64_t s, int64_t len) {
+                                  return d1_->forward(f_s1.narrow(0, s, len), encoding.levels, source.narrow(0, s, len));
+                                }),
+                                on_boundary);
   return {initial, logits, edges};
 }
 

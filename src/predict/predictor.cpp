@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <numeric>
 
@@ -156,6 +157,9 @@ Prediction Predictor::predict(const Pattern& pattern) const {
   torch::NoGradGuard no_grad;
   Prediction out;
   out.connectivity_threshold = threshold_;
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const Clock::time_point t_start = Clock::now();
   const raster::GarmentInput in1 = raster::build_garment_input(pattern, topology_input_);
   const raster::GarmentInput in2 =
       same_raster(topology_input_, seam_input_) ? in1 : raster::build_garment_input(pattern, seam_input_);
@@ -186,7 +190,20 @@ Prediction Predictor::predict(const Pattern& pattern) const {
     for (int64_t j = 0; j < n; ++j) out.connectivity[i][j] = i == j ? 0.0 : conn[i][j].item<double>();
   }
 
-  // Candidate graph.
+  // Candidate graph. With max_partners, rank[a][b] = place of b among a's partners (0: most probable).
+  std::vector<std::vector<int>> rank(static_cast<size_t>(n), std::vector<int>(static_cast<size_t>(n), 0));
+  if (options_.max_partners > 0)
+    for (int a = 0; a < n; ++a) {
+      std::vector<int> order;
+      for (int b = 0; b < n; ++b)
+        if (b != a) order.push_back(b);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int x, int y) { return out.connectivity[a][x] > out.connectivity[a][y]; });
+      for (size_t r = 0; r < order.size(); ++r) rank[a][order[r]] = static_cast<int>(r);
+    }
+  auto within_cap = [&](int a, int b) {
+    return options_.max_partners <= 0 || rank[a][b] < options_.max_partners || rank[b][a] < options_.max_partners;
+  };
   std::vector<std::pair<int, int>> ordered;
   for (int a = 0; a < n; ++a) {
     if (options_.self_pairs) {
@@ -194,14 +211,16 @@ Prediction Predictor::predict(const Pattern& pattern) const {
       out.candidate_pairs.emplace_back(a, a);
     }
     for (int b = a + 1; b < n; ++b)
-      if (out.connectivity[a][b] >= threshold_) {
+      if (out.connectivity[a][b] >= threshold_ && within_cap(a, b)) {
         ordered.emplace_back(a, b);
         ordered.emplace_back(b, a);
         out.candidate_pairs.emplace_back(a, b);
       }
   }
   std::vector<Boundary> boundaries = make_boundaries(pattern);
+  out.seconds_stage1 = since(t_start);
   if (ordered.empty()) return out;
+  const Clock::time_point t_stage2 = Clock::now();
 
   // Stage 2.
   auto [images2, desc2] = panel_tensors(in2, raster::kStage2Channels.data(),
@@ -215,6 +234,8 @@ Prediction Predictor::predict(const Pattern& pattern) const {
   const torch::Tensor maps = seam_->predict(images2, desc2, label_probs, boundary, pt).contiguous();
   const int64_t plane = maps.size(1) * maps.size(2);
   const float* mp = maps.data_ptr<float>();
+  out.seconds_stage2 = since(t_stage2);
+  const Clock::time_point t_rec = Clock::now();
 
   std::vector<PairEvidence> evidence;
   for (size_t k = 0; k < ordered.size(); ++k) {
@@ -255,6 +276,7 @@ Prediction Predictor::predict(const Pattern& pattern) const {
       }
     }
   }
+  out.seconds_reconstruct = since(t_rec);
   return out;
 }
 

@@ -93,8 +93,13 @@ if has_command train; then
   check dataset-tiny-split 0 "$BIN" dataset build --in "$DATA/raster/corpus" --out "$TMP/tiny" --res 32 --samples 32 --split "$TMP/split.json" -q
   check train-tiny 0 "$BIN" train topology --cache "$TMP/tiny" --out "$TMP/t.pt" --epochs 1 --width-mult 0.25 --depth-mult 0.25 --hidden-dim 16 --head-dim 4 -j 1 -q
   expect_output train-tiny "LA(%)"
-  check eval-topology 0 "$BIN" eval topology --cache "$TMP/tiny" --model "$TMP/t.pt" --json "$TMP/t.json" -j 1
+  check eval-topology 0 "$BIN" eval topology --cache "$TMP/tiny" --model "$TMP/t.pt" --json "$TMP/t.json" -j 1 \
+    --panels-csv "$TMP/panels.csv"
   expect_output eval-topology "E-F1"
+  expect_output eval-topology "LA~(%)"
+  head -1 "$TMP/panels.csv" | grep -q '^garment,panel,label,predicted,p_predicted,p_collar' \
+    && [ "$(wc -l <"$TMP/panels.csv")" -gt 1 ] && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL eval-topology: panels CSV missing or malformed"; }
   [ -s "$TMP/t.json" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL eval-topology: no JSON"; }
   echo "not a model" >"$TMP/bad.pt"
   check eval-bad-model 1 "$BIN" eval topology --cache "$TMP/tiny" --model "$TMP/bad.pt" --json "$TMP/bad.json.out"
@@ -122,6 +127,7 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   grep -q '"stitches"' "$TMP/pred.json" && grep -q '"seamnet"' "$TMP/pred.json" && [ -s "$TMP/pred.svg" ] \
     && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL predict-good: output incomplete"; }
   check predict-reads-output 0 "$BIN" info "$TMP/pred.json"
+  check predict-max-partners 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred2.json" --max-partners 1 -j 1
   check predict-bad 1 "$BIN" predict "$TMP/bad.json" -o "$TMP/pbad.json" --svg "$TMP/pbad.svg"
   expect_output predict-bad "bad.json"
   expect_absent predict-bad "$TMP/pbad.json"

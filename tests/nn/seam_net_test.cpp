@@ -292,6 +292,23 @@ TEST_F(SeamNetTest, ForwardBatchEqualsOneGarmentAtATime) {
   }
 }
 
+// Without gradients the per-pair decoders run in chunks of 16 pairs (speed); the values must be
+// those of the one-batch pass that training runs.
+TEST_F(SeamNetTest, ChunkedInferenceEqualsOneBatch) {
+  SeamNet net(tiny_options());
+  net->eval();
+  std::vector<std::pair<int64_t, int64_t>> all;
+  for (int64_t a = 0; a < 6; ++a)
+    for (int64_t b = 0; b < 6; ++b) all.emplace_back(a, b);  // 36 pairs, self pairs included
+  const auto g = random_garment(6, 32, pair_tensor(all));
+  const SeamOutput one_batch = run(net, g);  // gradients on: no chunking
+  torch::NoGradGuard no_grad;
+  const SeamOutput chunked = run(net, g);
+  EXPECT_TRUE(torch::allclose(chunked.initial_logits, one_batch.initial_logits, 1e-5, 1e-5));
+  EXPECT_TRUE(torch::allclose(chunked.logits, one_batch.logits, 1e-5, 1e-5));
+  EXPECT_TRUE(torch::allclose(chunked.edge_embeddings, one_batch.edge_embeddings, 1e-5, 1e-5));
+}
+
 TEST_F(SeamNetTest, PairwiseForwardIsTheInitialMapAndPredictGivesProbabilities) {
   SeamNet net(tiny_options());
   torch::NoGradGuard no_grad;

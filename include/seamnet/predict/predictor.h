@@ -32,6 +32,10 @@ struct PredictorOptions {
   /// threshold (stored in the model; used when this is < 0): stage 2 and reconstruction prune false
   /// candidates, so recall is worth more here (0.3 chosen on gcd val, docs/RESULTS.md).
   double connectivity_threshold = 0.3;
+  /// > 0: a pair above the threshold stays a candidate only when it is among the `max_partners`
+  /// most probable partners of at least one of its two panels. Bounds stage 2's cost (it grows
+  /// with the number of candidate pairs) on garments with many similar panels. 0: no cap.
+  int max_partners = 0;
   /// Candidate self pairs (darts) for every panel.
   bool self_pairs = true;
   /// A self pair's map becomes evidence only when the mean probability of its samples at or above
@@ -66,6 +70,8 @@ struct Prediction {
   std::vector<Seam> seams;
   std::vector<std::string> warnings;
   double connectivity_threshold = 0.5;
+  /// Wall time of the steps (s): inputs + stage 1, stage 2 (seam maps), reconstruction + writer check.
+  double seconds_stage1 = 0, seconds_stage2 = 0, seconds_reconstruct = 0;
 };
 
 /// Per panel and boundary sample, keeps the probability of the strongest of the panel's readings
