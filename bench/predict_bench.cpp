@@ -1,7 +1,7 @@
 // End-to-end `seamnet predict` speed with the shipped models: rasterise, stage 1, stage 2,
 // reconstruction, for one pattern (default: a 20-panel garment of the test fixture's 3 shapes repeated,
 // a dense worst case: near-identical panels make most pairs candidates; SEAMNET_BENCH_PATTERN picks a
-// real pattern). Items are panels. Threads: SEAMNET_BENCH_THREADS (default 2).
+// real pattern). Items are panels. LibTorch threads: SEAMNET_BENCH_THREADS (default 1, as seamnet predict).
 // Models: SEAMNET_MODELS (default <source>/models); the benchmark is skipped when they are absent.
 // SEAMNET_BENCH_MAX_PARTNERS sets PredictorOptions::max_partners (default: the predictor's default).
 #include <benchmark/benchmark.h>
@@ -36,7 +36,7 @@ Pattern bench_pattern() {
 
 void BM_Predict(benchmark::State& state) {
   const char* t = std::getenv("SEAMNET_BENCH_THREADS");
-  nn::set_num_threads(t ? std::atoi(t) : 2);
+  nn::set_num_threads(t ? std::atoi(t) : 1);
   const char* env = std::getenv("SEAMNET_MODELS");
   const std::string dir = env ? env : std::string(SEAMNET_SOURCE_DIR) + "/models";
   PredictorOptions o;

@@ -1,5 +1,6 @@
 // seamnet eval …: evaluation commands. `eval stitches` scores predicted stitches against the
 // ground truth of a folder of GarmentCode patterns.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "seamnet/core/file_util.h"
 #include "seamnet/eval/stitch_eval.h"
 #include "seamnet/nn/runtime.h"
+#include "seamnet/pattern/labels.h"
 #include "seamnet/predict/predictor.h"
 #include "seamnet/reconstruct/matcher.h"
 #include "seamnet/train/seam_train.h"
@@ -115,6 +117,12 @@ void register_eval(CLI::App& app) {
   auto conn_threshold = std::make_shared<double>(PredictorOptions().connectivity_threshold);
   auto self_min = std::make_shared<double>(PredictorOptions().self_pair_min_confidence);
   auto max_partners = std::make_shared<int>(PredictorOptions().max_partners);
+  auto pair_exponent = std::make_shared<double>(PredictorOptions().exclusive_pair_exponent);
+  st->add_option("--pair-weight", *pair_exponent, "exclusive samples: maps compete by value * p_pair^this")->capture_default_str();
+  auto oracle_graph = std::make_shared<bool>(false);
+  auto oracle_labels = std::make_shared<bool>(false);
+  st->add_flag("--oracle-graph", *oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
+  st->add_flag("--oracle-labels", *oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");
   st->add_option("--max-partners", *max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
   st->add_option("--models", *models, "folder with topology.pt and seam.pt (without --oracle)")->capture_default_str();
   st->add_option("--threshold", *conn_threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
@@ -128,7 +136,8 @@ void register_eval(CLI::App& app) {
   st->add_option("--min-segment-cm", *min_segment, "reconstruction: drop sewn runs shorter than this")->capture_default_str();
   st->add_flag("--no-exclusive", *inclusive, "let several maps of a panel claim one boundary sample (ablation)");
   st->add_option("--resample-cm", *resample, "resample the boundaries into straight pieces first (robustness)");
-  st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min, inclusive, min_segment, matcher, geometric, max_partners]() {
+  st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min, inclusive, min_segment, matcher, geometric, max_partners,
+                oracle_graph, oracle_labels, pair_exponent]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
     std::string matcher_file = *matcher;
@@ -144,12 +153,26 @@ void register_eval(CLI::App& app) {
       po.connectivity_threshold = *conn_threshold;
       po.self_pair_min_confidence = *self_min;
       po.max_partners = *max_partners;
+      po.exclusive_pair_exponent = *pair_exponent;
       po.exclusive_samples = !*inclusive;
       po.reconstruct.min_segment_cm = *min_segment;
       po.matcher_model = matcher_file;
       nn::set_num_threads(1);  // one LibTorch thread per evaluation worker
       predictor = std::make_unique<Predictor>(po);
-      fn = [&predictor](const Pattern& p, const std::vector<Boundary>&) { return predictor->predict(p).seams; };
+      const bool og = *oracle_graph, ol = *oracle_labels;
+      fn = [&predictor, og, ol](const Pattern& p, const std::vector<Boundary>&, const Pattern& truth) {
+        if (!og && !ol) return predictor->predict(p).seams;
+        OracleHints hints;
+        if (og) {
+          hints.use_pairs = true;
+          for (const Stitch& s : truth.stitches)
+            if (s.a.panel != s.b.panel)
+              hints.pairs.emplace_back(std::min(s.a.panel, s.b.panel), std::max(s.a.panel, s.b.panel));
+        }
+        if (ol)
+          for (int i = 0; i < static_cast<int>(truth.panels.size()); ++i) hints.labels.push_back(label_from_name(truth, i));
+        return predictor->predict(p, &hints).seams;
+      };
     }
     if (!split->empty()) {
       Json j = Json::parse(read_text_file(*split));

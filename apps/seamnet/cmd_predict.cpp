@@ -142,7 +142,9 @@ void register_predict(CLI::App& app) {
     po.resample_cm = a->resample_cm;
     if (fs::exists(fs::path(dir) / "matcher.json")) po.matcher_model = (fs::path(dir) / "matcher.json").string();
     const int workers = batch ? std::min<int>(a->threads, static_cast<int>(files.size())) : 1;
-    nn::set_num_threads(workers > 1 ? 1 : a->threads);
+    // One LibTorch thread per worker: two intra-op threads were slower even for one file
+    // (bench/predict_bench, 20 panels: 425 ms at 1 thread, 622-681 ms at 2; docs/RESULTS.md).
+    nn::set_num_threads(1);
     const Predictor predictor(po);
     if (!batch) {
       predict_one(predictor, *a, files[0], a->out, a->svg, a->png);

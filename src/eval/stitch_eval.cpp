@@ -56,7 +56,7 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
           auto ev = evidence_from_seams(gt, bin, options.oracle_samples_per_cm);
           pred = reconstruct_seams(input, bin, ev, options.oracle_reconstruct).seams;
         } else {
-          pred = predictor(input, bin);
+          pred = predictor(input, bin, truth);
         }
         StitchCounts c = evaluate_stitches(bs, gt, pred, options.metrics);
         const std::vector<raster::CanonicalBoundary> canon = raster::canonicalise(truth);

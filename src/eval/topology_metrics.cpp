@@ -152,6 +152,15 @@ TopologyMetrics::Scores TopologyMetrics::compute() const {
   s.threshold = p.threshold;
   s.f1_at_half = p.f1_at_half;
   s.average_precision = p.average_precision;
+  s.candidate_threshold = candidate_threshold_;
+  int64_t cand = 0, cand_pos = 0;
+  for (const auto& [score, sewn] : pairs_)
+    if (score >= candidate_threshold_) {
+      ++cand;
+      cand_pos += sewn;
+    }
+  s.candidate_precision = cand ? static_cast<double>(cand_pos) / cand : 0.0;
+  s.candidate_recall = s.positive_pairs ? static_cast<double>(cand_pos) / s.positive_pairs : 0.0;
   if (has_symmetry_) {
     s.has_symmetry = true;
     s.label_accuracy_interchangeable = sym_labelled_ ? static_cast<double>(sym_right_) / sym_labelled_ : 0.0;
@@ -173,6 +182,8 @@ std::string format_topology_scores(const TopologyMetrics::Scores& s) {
     << std::setw(8) << s.f1 << std::setw(8) << s.threshold << std::setw(8) << s.precision
     << std::setw(8) << s.recall << std::setw(8) << s.average_precision << std::setw(11)
     << s.f1_at_half << "\n";
+  o << "at the candidate threshold " << std::setprecision(2) << s.candidate_threshold << ": E-P "
+    << std::setprecision(4) << s.candidate_precision << ", E-R " << s.candidate_recall << "\n";
   if (s.has_symmetry) {
     o << "\ninterchangeable panels (identical inputs): " << s.interchangeable_panels << " of " << s.panels
       << " labelled panels\n"
@@ -216,6 +227,9 @@ nlohmann::json topology_scores_json(const TopologyMetrics::Scores& s) {
           {"positive_pairs", s.positive_pairs},
           {"classes", classes},
           {"confusion", s.confusion}};
+  j["candidate"] = {{"threshold", s.candidate_threshold},
+                    {"precision", s.candidate_precision},
+                    {"recall", s.candidate_recall}};
   if (s.has_symmetry) {
     j["interchangeable_panels"] = s.interchangeable_panels;
     j["label_accuracy_interchangeable"] = s.label_accuracy_interchangeable;

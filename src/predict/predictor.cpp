@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 
@@ -106,21 +107,29 @@ double mean_on_probability(const std::vector<float>& prob) {
 
 }  // namespace
 
-void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_count) {
+void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_count, double pair_exponent) {
   // Every reading of panel p's boundary: all were read at p's samples in the same order.
   std::vector<std::vector<std::vector<float>*>> readings(static_cast<size_t>(panel_count));
+  std::vector<std::vector<double>> weight(static_cast<size_t>(panel_count));
   for (PairEvidence& e : evidence) {
+    const double w = pair_exponent > 0 ? std::pow(std::max(e.pair_probability, 1e-9), pair_exponent) : 1.0;
     readings.at(static_cast<size_t>(e.panel_a)).push_back(&e.a.prob);
-    if (e.panel_b != e.panel_a) readings.at(static_cast<size_t>(e.panel_b)).push_back(&e.b.prob);
+    weight.at(static_cast<size_t>(e.panel_a)).push_back(w);
+    if (e.panel_b != e.panel_a) {
+      readings.at(static_cast<size_t>(e.panel_b)).push_back(&e.b.prob);
+      weight.at(static_cast<size_t>(e.panel_b)).push_back(w);
+    }
   }
-  for (const auto& maps : readings) {
+  for (size_t p = 0; p < readings.size(); ++p) {
+    const auto& maps = readings[p];
+    const auto& w = weight[p];
     if (maps.size() < 2) continue;
     const size_t s = maps.front()->size();
     for (const auto* m : maps) SEAMNET_CHECK(m->size() == s, "evidence of one panel read at different samples");
     for (size_t k = 0; k < s; ++k) {
       size_t best = 0;
       for (size_t m = 1; m < maps.size(); ++m)
-        if ((*maps[m])[k] > (*maps[best])[k]) best = m;
+        if ((*maps[m])[k] * w[m] > (*maps[best])[k] * w[best]) best = m;
       for (size_t m = 0; m < maps.size(); ++m)
         if (m != best) (*maps[m])[k] = 0.0f;
     }
@@ -153,7 +162,7 @@ std::string Predictor::description() const {
   return d;
 }
 
-Prediction Predictor::predict(const Pattern& pattern) const {
+Prediction Predictor::predict(const Pattern& pattern, const OracleHints* oracle) const {
   torch::NoGradGuard no_grad;
   Prediction out;
   out.connectivity_threshold = threshold_;
@@ -176,7 +185,7 @@ Prediction Predictor::predict(const Pattern& pattern) const {
       std::copy(v, v + 4, pairs1.data_ptr<float>() + (i * n + j) * 4);
     }
   const nn::TopologyOutput t = topology_->forward(images1, desc1, pairs1);
-  const torch::Tensor label_probs = torch::softmax(t.label_logits, 1);
+  torch::Tensor label_probs = torch::softmax(t.label_logits, 1);
   const torch::Tensor conn = torch::sigmoid(t.conn_logits);
   out.connectivity.assign(static_cast<size_t>(n), std::vector<double>(static_cast<size_t>(n), 0.0));
   // Labels: interchangeable panels (identical inputs, e.g. the two cuffs) are decided together.
@@ -211,7 +220,9 @@ Prediction Predictor::predict(const Pattern& pattern) const {
       out.candidate_pairs.emplace_back(a, a);
     }
     for (int b = a + 1; b < n; ++b)
-      if (out.connectivity[a][b] >= threshold_ && within_cap(a, b)) {
+      if (oracle && oracle->use_pairs
+              ? std::find(oracle->pairs.begin(), oracle->pairs.end(), std::make_pair(a, b)) != oracle->pairs.end()
+              : out.connectivity[a][b] >= threshold_ && within_cap(a, b)) {
         ordered.emplace_back(a, b);
         ordered.emplace_back(b, a);
         out.candidate_pairs.emplace_back(a, b);
@@ -231,6 +242,16 @@ Prediction Predictor::predict(const Pattern& pattern) const {
     pt[k][1] = ordered[k].second;
   }
   const torch::Tensor boundary = images2.select(1, 1).contiguous();
+  if (oracle && !oracle->labels.empty()) {
+    SEAMNET_CHECK(static_cast<int64_t>(oracle->labels.size()) == n, "oracle labels: " << oracle->labels.size()
+                                                                                        << " for " << n << " panels");
+    label_probs = label_probs.clone();
+    for (int64_t i = 0; i < n; ++i)
+      if (oracle->labels[i] >= 0 && oracle->labels[i] < label_probs.size(1)) {
+        label_probs[i].zero_();
+        label_probs[i][oracle->labels[i]] = 1.0f;
+      }
+  }
   const torch::Tensor maps = seam_->predict(images2, desc2, label_probs, boundary, pt).contiguous();
   const int64_t plane = maps.size(1) * maps.size(2);
   const float* mp = maps.data_ptr<float>();
@@ -254,7 +275,8 @@ Prediction Predictor::predict(const Pattern& pattern) const {
     }
     evidence.push_back(std::move(e));
   }
-  if (options_.exclusive_samples) keep_strongest_per_sample(evidence, static_cast<int>(n));
+  if (options_.exclusive_samples)
+    keep_strongest_per_sample(evidence, static_cast<int>(n), options_.exclusive_pair_exponent);
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams. Should two still share an edge after vertex

@@ -82,6 +82,11 @@ TEST(TopologyMetrics, InterchangeablePanelsAndCeilings) {
   EXPECT_EQ(s.interchangeable_panels, 2);
   EXPECT_NEAR(s.f1_ceiling, 2.0 / 3, 1e-12);
   EXPECT_NEAR(s.average_precision_ceiling, 0.5, 1e-12);
+  // Candidates at the default 0.3: scores 0.9 (not sewn) and 0.8 (sewn) → P ½, R 1.
+  EXPECT_NEAR(s.candidate_precision, 0.5, 1e-12);
+  EXPECT_NEAR(s.candidate_recall, 1.0, 1e-12);
+  m.set_candidate_threshold(0.85);
+  EXPECT_NEAR(m.compute().candidate_recall, 0.0, 1e-12);
   EXPECT_NE(format_topology_scores(s).find("LA~"), std::string::npos);
   EXPECT_TRUE(topology_scores_json(s).contains("label_accuracy_ceiling"));
   EXPECT_THROW(m.add_garment_symmetry({0, 0}, truth, pred, conn), Error);

@@ -120,5 +120,33 @@ TEST(KeepStrongestPerSample, EachSampleKeepsOnlyItsStrongestMap) {
   EXPECT_THROW(keep_strongest_per_sample(ev, 3), Error);
 }
 
+TEST(KeepStrongestPerSample, PairExponentFavoursLikelyPairs) {
+  // Panel 0 read by (0,1) (p_pair 0.9) and (0,2) (p_pair 0.3): by value alone (0,2) wins sample 0
+  // (0.8 > 0.6); with α = 1 it is 0.8·0.3 = 0.24 against 0.6·0.9 = 0.54, so (0,1) keeps it.
+  auto reading = [](std::vector<float> p) {
+    BoundaryEvidence e;
+    for (size_t k = 0; k < p.size(); ++k) e.position_cm.push_back(static_cast<double>(k));
+    e.prob = std::move(p);
+    return e;
+  };
+  auto make = [&]() {
+    std::vector<PairEvidence> ev(2);
+    ev[0].panel_a = 0, ev[0].panel_b = 1, ev[0].pair_probability = 0.9;
+    ev[0].a = reading({0.6f, 0.1f});
+    ev[0].b = reading({0.5f});
+    ev[1].panel_a = 0, ev[1].panel_b = 2, ev[1].pair_probability = 0.3;
+    ev[1].a = reading({0.8f, 0.9f});
+    ev[1].b = reading({0.5f});
+    return ev;
+  };
+  auto plain = make();
+  keep_strongest_per_sample(plain, 3);
+  EXPECT_EQ(plain[0].a.prob, (std::vector<float>{0.0f, 0.0f}));
+  auto weighted = make();
+  keep_strongest_per_sample(weighted, 3, 1.0);
+  EXPECT_EQ(weighted[0].a.prob, (std::vector<float>{0.6f, 0.0f}));  // values kept, not scaled
+  EXPECT_EQ(weighted[1].a.prob, (std::vector<float>{0.0f, 0.9f}));  // 0.27 > 0.09 at sample 1
+}
+
 }  // namespace
 }  // namespace seamnet

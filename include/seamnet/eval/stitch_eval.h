@@ -13,7 +13,11 @@ namespace seamnet {
 
 /// Predicts seams for a pattern whose stitches it must not look at (the evaluator removes them
 /// before calling). `boundaries` belong to `pattern`.
-using SeamPredictor = std::function<std::vector<Seam>(const Pattern& pattern, const std::vector<Boundary>& boundaries)>;
+/// Predicts seams for `pattern` (stitches removed). `truth` (the ground-truth pattern) is passed for
+/// oracle diagnostics only (eval stitches --oracle-graph / --oracle-labels); a real predictor
+/// ignores it.
+using SeamPredictor = std::function<std::vector<Seam>(const Pattern& pattern, const std::vector<Boundary>& boundaries,
+                                                      const Pattern& truth)>;
 
 struct StitchEvalResult {
   StitchCounts counts;

@@ -56,6 +56,7 @@ class TopologyMetrics {
     double label_accuracy = 0;  ///< LA in [0, 1]
     double f1 = 0, precision = 0, recall = 0, threshold = 0.5;  ///< at THR
     double f1_at_half = 0;      ///< E-F1 at t = 0.5, for reference
+    double candidate_threshold = 0.3, candidate_precision = 0, candidate_recall = 0;  ///< at set_candidate_threshold
     double average_precision = 0;  ///< MAP
     int64_t panels = 0, pairs = 0, positive_pairs = 0;
     std::vector<double> class_accuracy;   ///< per class (NaN when the class never occurs)
@@ -67,10 +68,14 @@ class TopologyMetrics {
     double f1_ceiling = 0, average_precision_ceiling = 0;  ///< E-F1*, MAP*
     int64_t interchangeable_panels = 0;    ///< labelled panels in groups of two or more
   };
+  /// compute() also reports E-P / E-R at this threshold; 0.3 is seamnet predict's default
+  /// candidate threshold (PredictorOptions::connectivity_threshold).
+  void set_candidate_threshold(double t) { candidate_threshold_ = t; }
   Scores compute() const;
 
  private:
   int num_labels_;
+  double candidate_threshold_ = 0.3;
   std::vector<std::vector<int64_t>> confusion_;
   std::vector<std::pair<float, bool>> pairs_;
   bool has_symmetry_ = false;

@@ -48,6 +48,8 @@ struct PredictorOptions {
   /// keeps its value; the others are set to 0 there. Removes the overlapping claims the seam net
   /// makes (docs/RESULTS.md has the measurement).
   bool exclusive_samples = true;
+  /// α of keep_strongest_per_sample: maps compete by value · p_pair^α (0: by value alone).
+  double exclusive_pair_exponent = 0;
   /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
   /// to CAD exports that come as dense polylines).
   double resample_cm = 0;
@@ -77,17 +79,31 @@ struct Prediction {
 /// Per panel and boundary sample, keeps the probability of the strongest of the panel's readings
 /// (PairEvidence::a of pairs with panel_a == p, ::b of pairs with panel_b == p) and zeroes the
 /// others; ties go to the earlier pair. All readings of one panel must have the same length.
-void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_count);
+/// With pair_exponent α > 0 the readings compete by value · p_pair^α (PairEvidence::pair_probability,
+/// the stage-1 connection probability; 1 for self pairs): a doubtful candidate pair loses the
+/// samples to a likely one. The kept values themselves are unchanged.
+void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_count, double pair_exponent = 0);
 
 /// The GarmentInputOptions encoded in a model's metadata (the cache header's options JSON).
 raster::GarmentInputOptions input_options_from_json(const std::string& json);
+
+/// Diagnostics only (`eval stitches --oracle-graph / --oracle-labels`): replace a stage-1 output by
+/// the ground truth to see which stage loses what. A real prediction passes none.
+struct OracleHints {
+  /// When set: the candidate graph is exactly these unordered pairs (a < b), plus the self pairs.
+  bool use_pairs = false;
+  std::vector<std::pair<int, int>> pairs;
+  /// When non-empty (#N, values in [0, 12) or −1 = keep the prediction): stage 2 gets these labels
+  /// one-hot as its semantics.
+  std::vector<int> labels;
+};
 
 class Predictor {
  public:
   /// Loads both models. Throws seamnet::Error naming the file when one is missing or invalid.
   explicit Predictor(const PredictorOptions& options);
   /// Predicts the seams of `pattern` (its stitches, if any, are ignored).
-  Prediction predict(const Pattern& pattern) const;
+  Prediction predict(const Pattern& pattern, const OracleHints* oracle = nullptr) const;
   const PredictorOptions& options() const { return options_; }
   /// "topology.pt + seam.pt" for the output's provenance field.
   std::string description() const;
