@@ -119,6 +119,14 @@ void register_eval(CLI::App& app) {
   auto max_partners = std::make_shared<int>(PredictorOptions().max_partners);
   auto pair_exponent = std::make_shared<double>(PredictorOptions().exclusive_pair_exponent);
   st->add_option("--pair-weight", *pair_exponent, "exclusive samples: maps compete by value * p_pair^this")->capture_default_str();
+  auto drop_gathering = std::make_shared<bool>(PredictorOptions().reconstruct.drop_over_gathering);
+  auto min_conf = std::make_shared<double>(PredictorOptions().reconstruct.min_seam_confidence);
+  st->add_option("--drop-over-gathering", *drop_gathering,
+                 "reconstruction: drop matched clusters whose lengths differ > 3x (true/false; --oracle: only when given)")
+      ->capture_default_str();
+  st->add_option("--min-seam-confidence", *min_conf,
+                 "reconstruction: drop seams below this confidence (--oracle: only when given)")
+      ->capture_default_str();
   auto oracle_graph = std::make_shared<bool>(false);
   auto oracle_labels = std::make_shared<bool>(false);
   st->add_flag("--oracle-graph", *oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
@@ -137,7 +145,7 @@ void register_eval(CLI::App& app) {
   st->add_flag("--no-exclusive", *inclusive, "let several maps of a panel claim one boundary sample (ablation)");
   st->add_option("--resample-cm", *resample, "resample the boundaries into straight pieces first (robustness)");
   st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min, inclusive, min_segment, matcher, geometric, max_partners,
-                oracle_graph, oracle_labels, pair_exponent]() {
+                oracle_graph, oracle_labels, pair_exponent, drop_gathering, min_conf, st]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
     std::string matcher_file = *matcher;
@@ -145,6 +153,8 @@ void register_eval(CLI::App& app) {
     if (*geometric) matcher_file.clear();
     if (opts->oracle && !matcher_file.empty())
       opts->oracle_reconstruct.matcher = std::make_shared<ClusterMatcher>(load_cluster_matcher(matcher_file));
+    if (st->count("--drop-over-gathering")) opts->oracle_reconstruct.drop_over_gathering = *drop_gathering;
+    if (st->count("--min-seam-confidence")) opts->oracle_reconstruct.min_seam_confidence = *min_conf;
     if (!opts->oracle) {
       PredictorOptions po;
       po.topology_model = *models + "/topology.pt";
@@ -154,6 +164,8 @@ void register_eval(CLI::App& app) {
       po.self_pair_min_confidence = *self_min;
       po.max_partners = *max_partners;
       po.exclusive_pair_exponent = *pair_exponent;
+      po.reconstruct.drop_over_gathering = *drop_gathering;
+      po.reconstruct.min_seam_confidence = *min_conf;
       po.exclusive_samples = !*inclusive;
       po.reconstruct.min_segment_cm = *min_segment;
       po.matcher_model = matcher_file;

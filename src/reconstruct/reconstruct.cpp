@@ -558,10 +558,14 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
     // Step 3: cluster matching (learned, or by length, shape and end geometry).
     for (auto [i, j] : assign_clusters(match_costs(ca, ba, g.sewn[pe.panel_a], cb, bb, g.sewn[pe.panel_b], opt))) {
       double ratio = std::max(ca[i].sewn, cb[j].sewn) / std::max(1e-9, std::min(ca[i].sewn, cb[j].sewn));
-      if (ratio > opt.max_gathering)
+      if (ratio > opt.max_gathering) {
         res.warnings.push_back("panels '" + pattern.panels[pe.panel_a].name + "' and '" + pattern.panels[pe.panel_b].name +
-                               "': sewn lengths differ " + std::to_string(ratio).substr(0, 4) + "×");
+                               "': sewn lengths differ " + std::to_string(ratio).substr(0, 4) + "×" +
+                               (opt.drop_over_gathering ? " (dropped)" : ""));
+        if (opt.drop_over_gathering) continue;
+      }
       double conf = 0.5 * (ca[i].confidence + cb[j].confidence) * pe.pair_probability;
+      if (conf < opt.min_seam_confidence) continue;
       for (Seam& s : correspond(pe.panel_a, ca[i], pe.panel_b, cb[j], ba, bb, conf)) seams.push_back(s);
     }
   }

@@ -133,6 +133,42 @@ TEST(Reconstruct, OverlapsResolvedByConfidence) {
   EXPECT_EQ(res.seams[0].panel_b, 2);
 }
 
+TEST(Reconstruct, LowConfidenceAndOverGatheredSeamsCanBeDropped) {
+  // A's right edge (10 cm, probability 0.6) against B's left edge: a normal seam. Pair
+  // probability 0.5 gives confidence ≈ 0.6·0.5 = 0.3.
+  Pattern p;
+  p.panels = {rect("A", 0, 0, 10, 10), rect("B", 12, 0, 40, 40)};
+  auto bs = make_boundaries(p);
+  auto make = [&](int b_from, int b_to) {
+    PairEvidence ev;
+    ev.panel_a = 0;
+    ev.panel_b = 1;
+    ev.pair_probability = 0.5;
+    ev.a.position_cm = uniform_positions(bs[0].length(), 160);  // 0.25 cm
+    ev.b.position_cm = uniform_positions(bs[1].length(), 640);  // 0.25 cm
+    ev.a.prob.assign(160, 0.0f);
+    ev.b.prob.assign(640, 0.0f);
+    for (int i = 40; i < 80; ++i) ev.a.prob[i] = 0.6f;
+    for (int i = b_from; i < b_to; ++i) ev.b.prob[i] = 0.6f;
+    return ev;
+  };
+  ReconstructOptions o;
+  EXPECT_EQ(reconstruct_seams(p, bs, {make(600, 640)}, o).seams.size(), 1u);  // 10 cm vs 10 cm
+  o.min_seam_confidence = 0.35;
+  EXPECT_TRUE(reconstruct_seams(p, bs, {make(600, 640)}, o).seams.empty());
+  // 10 cm against 40 cm (B's whole left edge): reported; dropped only when asked.
+  o.min_seam_confidence = 0;
+  auto kept = reconstruct_seams(p, bs, {make(480, 640)}, o);
+  EXPECT_EQ(kept.seams.size(), 1u);
+  ASSERT_FALSE(kept.warnings.empty());
+  EXPECT_NE(kept.warnings[0].find("differ"), std::string::npos);
+  o.drop_over_gathering = true;
+  auto dropped = reconstruct_seams(p, bs, {make(480, 640)}, o);
+  EXPECT_TRUE(dropped.seams.empty());
+  ASSERT_FALSE(dropped.warnings.empty());
+  EXPECT_NE(dropped.warnings[0].find("(dropped)"), std::string::npos);
+}
+
 TEST(Reconstruct, SmallEndOverlapsAreTrimmedSoStitchesCanBeWritten) {
   // A's bottom edge [0, 10] goes to B and [9.5, 20] (over the corner) to C: the 0.5 cm overlap is
   // trimmed off the less confident seam and apply_seams accepts the result.

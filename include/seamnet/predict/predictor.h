@@ -57,9 +57,14 @@ struct PredictorOptions {
   /// left of a weak map where stronger ones took the samples; chosen on gcd val).
   /// Learned cluster matcher (matcher.h, `seamnet train matcher`); empty: geometric matching.
   std::string matcher_model;
+  /// Reconstruction for learned maps: runs < 2 cm dropped, matched clusters whose lengths differ
+  /// more than 3× dropped, seams below confidence 0.4 dropped (each measured on gcd val,
+  /// docs/RESULTS.md "How each step was chosen").
   ReconstructOptions reconstruct = [] {
     ReconstructOptions r;
     r.min_segment_cm = 2.0;
+    r.drop_over_gathering = true;
+    r.min_seam_confidence = 0.4;
     return r;
   }();
 };

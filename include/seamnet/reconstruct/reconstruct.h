@@ -53,6 +53,11 @@ struct ReconstructOptions {
   double cluster_gap_cm = 3.0;
   /// A pair whose sewn lengths differ by more than this factor is reported as suspicious.
   double max_gathering = 3.0;
+  /// true: such a matched cluster pair is dropped instead of only reported.
+  bool drop_over_gathering = false;
+  /// Seams whose confidence (mean map probability of the two clusters × the pair's stage-1
+  /// probability) is below this are dropped. 0 keeps all.
+  double min_seam_confidence = 0;
   /// Step 3 scores cluster pairs with this learned matcher (matcher.h); null: the geometric cost.
   std::shared_ptr<const ClusterMatcher> matcher;
 };
