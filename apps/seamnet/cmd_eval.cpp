@@ -127,6 +127,9 @@ void register_eval(CLI::App& app) {
   st->add_option("--min-seam-confidence", *min_conf,
                  "reconstruction: drop seams below this confidence (--oracle: only when given)")
       ->capture_default_str();
+  auto map_threshold = std::make_shared<double>(PredictorOptions().reconstruct.threshold);
+  st->add_option("--map-threshold", *map_threshold, "reconstruction: a boundary sample is sewn when its map value reaches this")
+      ->capture_default_str();
   auto oracle_graph = std::make_shared<bool>(false);
   auto oracle_labels = std::make_shared<bool>(false);
   st->add_flag("--oracle-graph", *oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
@@ -145,7 +148,8 @@ void register_eval(CLI::App& app) {
   st->add_flag("--no-exclusive", *inclusive, "let several maps of a panel claim one boundary sample (ablation)");
   st->add_option("--resample-cm", *resample, "resample the boundaries into straight pieces first (robustness)");
   st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min, inclusive, min_segment, matcher, geometric, max_partners,
-                oracle_graph, oracle_labels, pair_exponent, drop_gathering, min_conf, st]() {
+                oracle_graph, oracle_labels, pair_exponent, drop_gathering, min_conf, st,
+                map_threshold]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
     std::string matcher_file = *matcher;
@@ -166,6 +170,7 @@ void register_eval(CLI::App& app) {
       po.exclusive_pair_exponent = *pair_exponent;
       po.reconstruct.drop_over_gathering = *drop_gathering;
       po.reconstruct.min_seam_confidence = *min_conf;
+      po.reconstruct.threshold = *map_threshold;
       po.exclusive_samples = !*inclusive;
       po.reconstruct.min_segment_cm = *min_segment;
       po.matcher_model = matcher_file;

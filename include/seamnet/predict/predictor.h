@@ -57,11 +57,13 @@ struct PredictorOptions {
   /// left of a weak map where stronger ones took the samples; chosen on gcd val).
   /// Learned cluster matcher (matcher.h, `seamnet train matcher`); empty: geometric matching.
   std::string matcher_model;
-  /// Reconstruction for learned maps: runs < 2 cm dropped, matched clusters whose lengths differ
-  /// more than 3× dropped, seams below confidence 0.4 dropped (each measured on gcd val,
-  /// docs/RESULTS.md "How each step was chosen").
+  /// Reconstruction for learned maps: a sample is sewn at map value ≥ 0.2 (after exclusive
+  /// samples only the winning map has a value there), runs < 2 cm dropped, matched clusters whose
+  /// lengths differ more than 3× dropped, seams below confidence 0.4 dropped (each measured on gcd
+  /// val, docs/RESULTS.md "How each step of the predictor was chosen").
   ReconstructOptions reconstruct = [] {
     ReconstructOptions r;
+    r.threshold = 0.2;
     r.min_segment_cm = 2.0;
     r.drop_over_gathering = true;
     r.min_seam_confidence = 0.4;
