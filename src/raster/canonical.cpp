@@ -516,6 +516,19 @@ BoundaryInterval CanonicalBoundary::interval_to_stored(const BoundaryInterval& c
   return out;
 }
 
+std::vector<int> group_panels(int n, const std::function<bool(int, int)>& same) {
+  std::vector<int> group(static_cast<size_t>(n), -1);
+  int next = 0;
+  for (int i = 0; i < n; ++i) {
+    if (group[i] >= 0) continue;
+    group[i] = next;
+    for (int j = i + 1; j < n; ++j)
+      if (group[j] < 0 && same(i, j)) group[j] = next;
+    ++next;
+  }
+  return group;
+}
+
 std::vector<int> congruent_panels(const std::vector<CanonicalBoundary>& panels, double tol_cm) {
   constexpr int kSamples = 128;
   const size_t n = panels.size();
@@ -525,20 +538,12 @@ std::vector<int> congruent_panels(const std::vector<CanonicalBoundary>& panels, 
     const Vec2 origin = panels[i].point_at(0);
     for (int k = 0; k < kSamples; ++k) shape[i].push_back(panels[i].point_at(L * k / kSamples) - origin);
   }
-  std::vector<int> group(n, -1);
-  int next = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (group[i] >= 0) continue;
-    group[i] = next;
-    for (size_t j = i + 1; j < n; ++j) {
-      if (group[j] >= 0 || std::abs(panels[i].length() - panels[j].length()) > tol_cm) continue;
-      bool same = true;
-      for (int k = 0; k < kSamples && same; ++k) same = (shape[i][k] - shape[j][k]).norm() <= tol_cm;
-      if (same) group[j] = next;
-    }
-    ++next;
-  }
-  return group;
+  return group_panels(static_cast<int>(n), [&](int i, int j) {
+    if (std::abs(panels[i].length() - panels[j].length()) > tol_cm) return false;
+    for (int k = 0; k < kSamples; ++k)
+      if ((shape[i][k] - shape[j][k]).norm() > tol_cm) return false;
+    return true;
+  });
 }
 
 CanonicalBoundary CanonicalBoundary::transformed(double scale, double angle_rad, bool mirror_x) const {

@@ -65,19 +65,6 @@ std::vector<uint8_t> seam_image(const GarmentInput& input, const SeamTarget& tar
   return draw_intervals(p.raster, target.intervals, p.boundary.length());
 }
 
-std::vector<int> group_panels(int n, const std::function<bool(int, int)>& same) {
-  std::vector<int> group(static_cast<size_t>(n), -1);
-  int next = 0;
-  for (int i = 0; i < n; ++i) {
-    if (group[i] >= 0) continue;
-    group[i] = next;
-    for (int j = i + 1; j < n; ++j)
-      if (group[j] < 0 && same(i, j)) group[j] = next;
-    ++next;
-  }
-  return group;
-}
-
 bool same_descriptors(const float* a, const float* b, int n) {
   for (int k = 0; k < n; ++k)
     if (std::abs(a[k] - b[k]) > 1e-6f * std::max(std::abs(a[k]), std::abs(b[k]))) return false;

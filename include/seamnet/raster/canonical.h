@@ -37,6 +37,7 @@
 /// shape changes by less than the tolerance).
 
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -145,6 +146,9 @@ std::vector<CanonicalBoundary> canonicalise(const Pattern& pattern, const CanonO
 /// Their canonical positions σ then name corresponding points, so a seam moves from one to the
 /// other by σ alone. Group id per panel (0, 1, … in order of first appearance).
 std::vector<int> congruent_panels(const std::vector<CanonicalBoundary>& panels, double tol_cm = 0.05);
+/// Group ids for n panels under an equivalence `same(i, j)` (asked for i < j only): 0, 1, … in
+/// order of first appearance. Behind congruent_panels and interchangeable_panels.
+std::vector<int> group_panels(int n, const std::function<bool(int, int)>& same);
 
 /// Tries to join curve `a` and the curve `b` that starts where `a` ends into one curve of the same
 /// kind (see the file comment for the rules). Returns false when they are not one curve continuing.

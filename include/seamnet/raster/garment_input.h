@@ -12,7 +12,6 @@
 /// by draw_intervals, or as S-sample masks by sample_mask.
 
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 #include "seamnet/features/pair_features.h"
@@ -78,8 +77,6 @@ std::vector<uint8_t> seam_image(const GarmentInput& input, const SeamTarget& tar
 /// of them the ground truth calls "left" (or which gore it sews to which) is a file artefact.
 /// Returns a group id per panel: 0, 1, … in order of first appearance; singletons get their own id.
 std::vector<int> interchangeable_panels(const GarmentInput& input);
-/// The grouping behind both overloads: `same(i, j)` must be an equivalence (i < j is asked).
-std::vector<int> group_panels(int n, const std::function<bool(int, int)>& same);
 /// Descriptor equality used by interchangeable_panels (relative 1e-6, per value).
 bool same_descriptors(const float* a, const float* b, int n);
 
