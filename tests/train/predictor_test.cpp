@@ -85,13 +85,15 @@ TEST_F(PredictorTest, MissingModelNamesTheFile) {
   EXPECT_EQ(input_options_from_json(R"({"raster":{"raster":{"res_px":48}}})").raster.res_px, 48);
 }
 
+// A reading with one sample per cm and the given probabilities.
+BoundaryEvidence reading(std::vector<float> p) {
+  BoundaryEvidence e;
+  for (size_t k = 0; k < p.size(); ++k) e.position_cm.push_back(static_cast<double>(k));
+  e.prob = std::move(p);
+  return e;
+}
+
 TEST(KeepStrongestPerSample, EachSampleKeepsOnlyItsStrongestMap) {
-  auto reading = [](std::vector<float> p) {
-    BoundaryEvidence e;
-    for (size_t k = 0; k < p.size(); ++k) e.position_cm.push_back(static_cast<double>(k));
-    e.prob = std::move(p);
-    return e;
-  };
   // Panel 0 is read by the self pair (0,0), by (0,1) as `a` and by (0,2) as `a`; panel 1 by (0,1)
   // as `b` only; panel 2 by (0,2) as `b` and by (1,2) as `b`.
   std::vector<PairEvidence> ev(4);
@@ -123,12 +125,6 @@ TEST(KeepStrongestPerSample, EachSampleKeepsOnlyItsStrongestMap) {
 TEST(KeepStrongestPerSample, PairExponentFavoursLikelyPairs) {
   // Panel 0 read by (0,1) (p_pair 0.9) and (0,2) (p_pair 0.3): by value alone (0,2) wins sample 0
   // (0.8 > 0.6); with α = 1 it is 0.8·0.3 = 0.24 against 0.6·0.9 = 0.54, so (0,1) keeps it.
-  auto reading = [](std::vector<float> p) {
-    BoundaryEvidence e;
-    for (size_t k = 0; k < p.size(); ++k) e.position_cm.push_back(static_cast<double>(k));
-    e.prob = std::move(p);
-    return e;
-  };
   auto make = [&]() {
     std::vector<PairEvidence> ev(2);
     ev[0].panel_a = 0, ev[0].panel_b = 1, ev[0].pair_probability = 0.9;
