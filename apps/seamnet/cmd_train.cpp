@@ -86,6 +86,14 @@ void register_train_seam(CLI::App& train) {
   t->add_option("--epoch-size", o->epoch_size, "garments per epoch, drawn per epoch (0: all)");
   t->add_option("--widths", *widths, "U-Net level widths, e.g. 16 32 64 128")->capture_default_str();
   t->add_option("--false-pair-ratio", o->sampling.false_pair_ratio, "false pairs per GT pair")->capture_default_str();
+  t->add_option("--false-self-pairs", o->sampling.false_self_pairs, "false self pairs (a, a) per garment")->capture_default_str();
+  auto pos_weight = std::make_shared<double>(o->loss.pos_weight());
+  auto exclusive_weight = std::make_shared<double>(o->loss.exclusive_weight());
+  t->add_option("--pos-weight", *pos_weight, "w+: weight of the seam pixels in the BCE term")->capture_default_str()
+      ->check(CLI::Range(1e-3, 1000.0));
+  t->add_option("--exclusive-weight", *exclusive_weight,
+                "w_excl: penalty on maps of one panel that claim the same boundary pixel")->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   t->add_flag("--resume", o->resume, "continue from <out>.ckpt");
   t->add_flag("--no-gnn", *no_gnn, "ablation: no edge refinement");
   t->add_flag("--no-pretrain", *no_pretrain, "ablation: no pairwise pre-training");
@@ -100,6 +108,7 @@ void register_train_seam(CLI::App& train) {
     o->net.use_gnn(!*no_gnn).use_skips(!*plain).image_only(*image_only).use_boundary_mask(!*no_bk)
         .use_tangent_uniform(!*no_tu).widths(*widths);
     if (*no_pretrain) o->pretrain_epochs = 0;
+    o->loss.pos_weight(*pos_weight).exclusive_weight(*exclusive_weight);
     o->progress = !*quiet;
     const auto r = seamnet::train::train_seam(*o);
     std::cout << "trained " << r.epochs_done << " epochs in " << seamnet::train::format_duration(r.seconds)

@@ -667,6 +667,21 @@ SeamMapLossTerms seam_map_loss(const torch::Tensor& logits, const torch::Tensor&
   const torch::Tensor has_seam = target_sum > 0;
   out.dice = has_seam.any().item<bool>() ? dice.masked_select(has_seam).mean() : logits.sum() * 0.0;
   out.total = options.bce_weight() * out.bce + options.dice_weight() * out.dice;
+  if (options.exclusive_weight() > 0) {
+    // Σ over each panel's pairs of the probabilities (and of the targets) at its boundary pixels.
+    const torch::Tensor a = checked.select(1, 0).to(logits.device());
+    const int64_t n = boundary.size(0);
+    const torch::Tensor claimed = torch::zeros({n, logits.size(1), logits.size(2)}, logits.options())
+                                      .index_add(0, a, prob);
+    const torch::Tensor allowed =
+        torch::zeros_like(claimed).index_add(0, a, target).clamp_min(1.0);
+    const torch::Tensor on = torch::zeros_like(claimed).index_add(0, a, mf) > 0;
+    out.exclusive = on.any().item<bool>() ? torch::relu(claimed - allowed).masked_select(on).mean()
+                                          : logits.sum() * 0.0;
+    out.total = out.total + options.exclusive_weight() * out.exclusive;
+  } else {
+    out.exclusive = torch::zeros({}, logits.options());
+  }
   return out;
 }
 
@@ -674,7 +689,10 @@ SeamLossTerms seam_loss(const SeamOutput& output, const torch::Tensor& targets,
                         const torch::Tensor& boundary, const torch::Tensor& pairs,
                         const SeamLossOptions& options) {
   SeamLossTerms out;
-  out.initial_maps = seam_map_loss(output.initial_logits, targets, boundary, pairs, options);
+  // I0 is pairwise (no context, no GNN): it cannot know the other pairs, so no exclusivity term.
+  SeamLossOptions initial = options;
+  initial.exclusive_weight(0.0);
+  out.initial_maps = seam_map_loss(output.initial_logits, targets, boundary, pairs, initial);
   out.final_maps = seam_map_loss(output.logits, targets, boundary, pairs, options);
   out.total = options.initial_weight() * out.initial_maps.total + out.final_maps.total;
   return out;

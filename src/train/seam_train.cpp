@@ -277,10 +277,12 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
       }
       torch::Tensor loss = torch::zeros({});
       if (pretrain) {
+        // Pairwise maps cannot see a panel's other pairs: no exclusivity term (seam_loss, I0).
+        const nn::SeamLossOptions pairwise_loss = nn::SeamLossOptions(o.loss).exclusive_weight(0.0);
         for (const auto& s : batch) {
           const auto& in = s.inputs;
           const torch::Tensor z = net->forward_pairwise(in.images, in.descriptors, in.semantics, in.boundary, in.pairs);
-          loss = loss + nn::seam_map_loss(z, s.targets, in.boundary, in.pairs, o.loss).total;
+          loss = loss + nn::seam_map_loss(z, s.targets, in.boundary, in.pairs, pairwise_loss).total;
         }
       } else {
         const std::vector<nn::SeamOutput> outs = net->forward_batch(inputs);
@@ -312,6 +314,11 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
                 {"trained", {{"epoch", epoch},
                              {"pretrain_epochs", o.pretrain_epochs},
                              {"seed", o.seed},
+                             {"loss", {{"pos_weight", o.loss.pos_weight()},
+                                       {"exclusive_weight", o.loss.exclusive_weight()},
+                                       {"initial_weight", o.loss.initial_weight()}}},
+                             {"false_pair_ratio", o.sampling.false_pair_ratio},
+                             {"false_self_pairs", o.sampling.false_self_pairs},
                              {"train_garments", train.size()},
                              {"val_garments", val.size()},
                              {"val", seam_scores_json(v)}}}};

@@ -30,6 +30,9 @@ has_command() { "$BIN" --help 2>/dev/null | grep -qE "^  $1( |$)"; }
 
 check version 0 "$BIN" --version
 expect_output version "seamnet"
+# Without the threading variables the binary sets them and runs itself again (main.cpp).
+check version-bare-env 0 env -u OMP_WAIT_POLICY -u OPENBLAS_NUM_THREADS "$BIN" --version
+expect_output version-bare-env "seamnet"
 check no-subcommand 106 "$BIN"
 
 check info-good 0 "$BIN" info "$DATA/gc/two_panels.json"
@@ -101,6 +104,15 @@ if has_command train; then
     && [ "$(wc -l <"$TMP/panels.csv")" -gt 1 ] && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL eval-topology: panels CSV missing or malformed"; }
   [ -s "$TMP/t.json" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL eval-topology: no JSON"; }
+  # Stage 2 on the same tiny cache, with the exclusivity term; then its evaluation.
+  check train-seam-tiny 0 "$BIN" train seam --cache "$TMP/tiny" --out "$TMP/s.pt" --pretrain-epochs 1 --epochs 1 \
+    --widths 4 8 --exclusive-weight 1 --pos-weight 2 --false-pair-ratio 1 -j 1 -q
+  expect_output train-seam-tiny "PixelDice"
+  check eval-seam-tiny 0 "$BIN" eval seam --cache "$TMP/tiny" --model "$TMP/s.pt" --json "$TMP/s.json" -j 1
+  [ -s "$TMP/s.json" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL eval-seam-tiny: no JSON"; }
+  check train-seam-bad-weight 105 "$BIN" train seam --cache "$TMP/tiny" --out "$TMP/s2.pt" --exclusive-weight -1
+  expect_output train-seam-bad-weight "--exclusive-weight"
+  expect_absent train-seam-bad-weight "$TMP/s2.pt"
   echo "not a model" >"$TMP/bad.pt"
   check eval-bad-model 1 "$BIN" eval topology --cache "$TMP/tiny" --model "$TMP/bad.pt" --json "$TMP/bad.json.out"
   expect_output eval-bad-model "bad.pt"

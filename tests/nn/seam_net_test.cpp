@@ -389,6 +389,47 @@ TEST_F(SeamNetTest, LossMatchesHandValues) {
   EXPECT_EQ(empty.total.item<double>(), 0.0);
 }
 
+TEST_F(SeamNetTest, ExclusiveTermPenalisesOnlyPixelsClaimedTwice) {
+  // Panel 0 has boundary pixels {0, 1, 3} and two pairs, (0, 1) and the self pair (0, 0); panel 1
+  // has pixel 0 and the false pair (1, 0). Pixel 0 of panel 0 is sewn by both of its pairs in the
+  // ground truth (two seams meet there), so claiming it twice is allowed.
+  const torch::Tensor boundary =
+      torch::tensor({1, 1, 0, 1, /*panel 1*/ 1, 0, 0, 0}, torch::kFloat).view({2, 2, 2});
+  const torch::Tensor pairs = pair_tensor({{0, 1}, {0, 0}, {1, 0}});
+  const double l3 = std::log(3.0);
+  const torch::Tensor logits = torch::tensor({l3, l3, l3, l3, /*(0,0)*/ l3, 0.0, 0.0, l3,
+                                              /*(1,0)*/ 0.0, 0.0, 0.0, 0.0})
+                                   .view({3, 2, 2})
+                                   .requires_grad_(true);
+  const torch::Tensor targets =
+      torch::tensor({1, 1, 0, 0, /*(0,0)*/ 1, 0, 0, 0, /*(1,0)*/ 0, 0, 0, 0}).view({3, 2, 2});
+  // Claimed S on panel 0: 1.5, 1.25, –, 1.5 against allowed C = 2, 1, –, 1; panel 1: 0.5 vs 1.
+  // relu(S − C) = 0, 0.25, 0.5 and 0 over the 4 boundary pixels: 0.1875.
+  const SeamMapLossTerms plain = seam_map_loss(logits, targets, boundary, pairs);
+  EXPECT_EQ(plain.exclusive.item<double>(), 0.0);
+  const SeamMapLossTerms with =
+      seam_map_loss(logits, targets, boundary, pairs, SeamLossOptions().exclusive_weight(2.0));
+  EXPECT_NEAR(with.exclusive.item<double>(), 0.1875, 1e-6);
+  EXPECT_NEAR(with.total.item<double>() - plain.total.item<double>(), 2 * 0.1875, 1e-5);
+
+  // Gradient of the added term: 2 σ'(z) / 4 at every pixel over its allowance, 0 elsewhere.
+  const torch::Tensor g_with = torch::autograd::grad({with.total}, {logits})[0];
+  const torch::Tensor g_plain = torch::autograd::grad({plain.total}, {logits})[0];
+  const torch::Tensor diff = (g_with - g_plain).view({3, 4});
+  EXPECT_NEAR(diff[0][3].item<double>(), 2 * 0.75 * 0.25 / 4, 1e-6);
+  EXPECT_NEAR(diff[1][3].item<double>(), 2 * 0.75 * 0.25 / 4, 1e-6);
+  EXPECT_NEAR(diff[1][1].item<double>(), 2 * 0.5 * 0.5 / 4, 1e-6);
+  EXPECT_NEAR(diff[0][0].item<double>(), 0.0, 1e-7);  // allowed double claim
+  EXPECT_NEAR(diff[2][0].item<double>(), 0.0, 1e-7);  // panel 1: one claim only
+
+  // seam_loss: the pairwise initial maps never carry the term, the final maps do.
+  const SeamOutput out{logits, logits, torch::zeros({3, 4})};
+  const SeamLossTerms both =
+      seam_loss(out, targets, boundary, pairs, SeamLossOptions().exclusive_weight(2.0));
+  EXPECT_EQ(both.initial_maps.exclusive.item<double>(), 0.0);
+  EXPECT_NEAR(both.total.item<double>(), 1.5 * plain.total.item<double>() + 2 * 0.1875, 1e-5);
+}
+
 // --- options, save/load --------------------------------------------------------------------------
 
 TEST_F(SeamNetTest, OptionsJsonRoundTripAndErrors) {

@@ -75,10 +75,18 @@
 ///            −[w⁺ t log σ(z) + (1 − t) log(1 − σ(z))]
 ///   D_p    = 1 − 2 Σ_{x∈m_p} p̂ t / (Σ_{x∈m_p} p̂ + Σ_{x∈m_p} t + 1)
 ///   L_dice = mean of D_p over the pairs with Σ_{x∈m_p} t > 0   (0 when none has a seam)
-///   L_map  = w_bce L_bce + w_dice L_dice
-///   L      = w_init L_map(initial_logits) + L_map(logits)       (w⁺ = 4, w_init = 0.5 by default)
+///   S_a(x) = Σ_{p : a_p = a} p̂_p(x),  C_a(x) = max(1, Σ_{p : a_p = a} t_p(x))   (x ∈ a's boundary)
+///   L_excl = mean over the boundary pixels x of every panel a of relu(S_a(x) − C_a(x))
+///   L_map  = w_bce L_bce + w_dice L_dice + w_excl L_excl
+///   L      = w_init L_map(initial_logits; w_excl = 0) + L_map(logits)   (w⁺ = 4, w_init = 0.5)
 ///
-/// False candidate pairs (no seam) contribute only to L_bce, which pushes their maps to empty.
+/// False candidate pairs (no seam) contribute to L_bce, which pushes their maps to empty, and to
+/// L_excl. L_excl (exclusivity, w_excl = 0 by default) says that a stretch of boundary is sewn to at
+/// most one partner: the maps of a panel's candidate pairs should not claim the same pixel (C_a
+/// allows the few pixels where two true seams meet). It is what the overlap ratio measures. Only the
+/// final maps carry it: I0 (and pre-training, which trains I0 alone) is pairwise and cannot know a
+/// panel's other pairs — with the term on I0 from the first step, the maps of a first trial run
+/// collapsed to empty (val Pixel Dice 0.02 after one pre-training epoch, 0.53 without).
 ///
 /// Batches: forward_batch runs the encoder once on the panels of all garments concatenated
 /// (GroupNorm makes that equal to one garment at a time), everything after it per garment.
@@ -379,11 +387,13 @@ struct SeamLossOptions {
   TORCH_ARG(double, dice_weight) = 1.0;
   /// w_init: weight of the initial maps I0 in L.
   TORCH_ARG(double, initial_weight) = 0.5;
+  /// w_excl: weight of L_excl, the penalty on maps of one panel that claim the same pixel.
+  TORCH_ARG(double, exclusive_weight) = 0.0;
 };
 
 /// Terms of one map set (scalars; total has the graph).
 struct SeamMapLossTerms {
-  torch::Tensor total, bce, dice;
+  torch::Tensor total, bce, dice, exclusive;
 };
 
 /// L_map of one set of logits (exact form in the file comment).
