@@ -7,6 +7,10 @@ cd "$(dirname "$0")/.."
 BUILD=${1:-build-bench}
 shift || true
 JOBS=${JOBS:-1}
+# The environment the seamnet binary gives itself (apps/seamnet/main.cpp), so that the benchmarks
+# time what a user gets: passive OpenMP waits, one OpenBLAS thread per LibTorch thread.
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"
+export OPENBLAS_NUM_THREADS="${OPENBLAS_NUM_THREADS:-1}"
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSEAMNET_BUILD_BENCH=ON >/dev/null
 benches=$(ls bench/*_bench.cpp 2>/dev/null | xargs -n1 basename | sed 's/\.cpp$//')
 if [ -z "$benches" ]; then echo "no benchmarks in bench/"; exit 0; fi
