@@ -86,7 +86,7 @@
 /// allows the few pixels where two true seams meet). It is what the overlap ratio measures. Only the
 /// final maps carry it: I0 (and pre-training, which trains I0 alone) is pairwise and cannot know a
 /// panel's other pairs — with the term on I0 from the first step, the maps of a first trial run
-/// collapsed to empty (val Pixel Dice 0.02 after one pre-training epoch, 0.53 without).
+/// collapsed to empty (val Pixel Dice 0.02 after one pre-training epoch; 0.49 without it).
 ///
 /// Batches: forward_batch runs the encoder once on the panels of all garments concatenated
 /// (GroupNorm makes that equal to one garment at a time), everything after it per garment.
