@@ -16,7 +16,7 @@ namespace {
 // main. Their defaults (spinning OpenMP barriers; one OpenBLAS thread per core on top of LibTorch's
 // own threads) oversubscribe a small machine: seam-network fine-tuning on the 2-core dev box ran at
 // 0.9 garments/s with them and 1.6 with PASSIVE / 1 (docs/ARCHITECTURE-nn.md). Where the user has
-// set neither, set them and run this program again, once; if that fails, carry on as we are.
+// left either unset, set it and run this program again, once; if that fails, carry on as we are.
 void ensure_threading_environment(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") && std::getenv("OPENBLAS_NUM_THREADS")) return;
   setenv("OMP_WAIT_POLICY", "PASSIVE", /*overwrite=*/0);
