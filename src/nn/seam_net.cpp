@@ -685,14 +685,16 @@ SeamMapLossTerms seam_map_loss(const torch::Tensor& logits, const torch::Tensor&
   return out;
 }
 
+SeamLossOptions initial_map_loss_options(SeamLossOptions options) {
+  return options.exclusive_weight(0.0);
+}
+
 SeamLossTerms seam_loss(const SeamOutput& output, const torch::Tensor& targets,
                         const torch::Tensor& boundary, const torch::Tensor& pairs,
                         const SeamLossOptions& options) {
   SeamLossTerms out;
-  // I0 is pairwise (no context, no GNN): it cannot know the other pairs, so no exclusivity term.
-  SeamLossOptions initial = options;
-  initial.exclusive_weight(0.0);
-  out.initial_maps = seam_map_loss(output.initial_logits, targets, boundary, pairs, initial);
+  out.initial_maps =
+      seam_map_loss(output.initial_logits, targets, boundary, pairs, initial_map_loss_options(options));
   out.final_maps = seam_map_loss(output.logits, targets, boundary, pairs, options);
   out.total = options.initial_weight() * out.initial_maps.total + out.final_maps.total;
   return out;

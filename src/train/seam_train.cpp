@@ -277,8 +277,7 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
       }
       torch::Tensor loss = torch::zeros({});
       if (pretrain) {
-        // Pairwise maps cannot see a panel's other pairs: no exclusivity term (seam_loss, I0).
-        const nn::SeamLossOptions pairwise_loss = nn::SeamLossOptions(o.loss).exclusive_weight(0.0);
+        const nn::SeamLossOptions pairwise_loss = nn::initial_map_loss_options(o.loss);
         for (const auto& s : batch) {
           const auto& in = s.inputs;
           const torch::Tensor z = net->forward_pairwise(in.images, in.descriptors, in.semantics, in.boundary, in.pairs);

@@ -405,6 +405,10 @@ SeamMapLossTerms seam_map_loss(const torch::Tensor& logits, const torch::Tensor&
                                const torch::Tensor& boundary, const torch::Tensor& pairs,
                                const SeamLossOptions& options = {});
 
+/// The loss options for the pairwise initial maps I0 (seam_loss, pre-training): `options` with
+/// w_excl = 0, since I0 cannot see a panel's other pairs.
+SeamLossOptions initial_map_loss_options(SeamLossOptions options);
+
 /// The terms of L for one garment.
 struct SeamLossTerms {
   torch::Tensor total;
