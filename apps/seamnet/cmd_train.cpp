@@ -95,6 +95,8 @@ void register_train_seam(CLI::App& train) {
                 "w_excl: penalty on maps of one panel that claim the same boundary pixel")->capture_default_str()
       ->check(CLI::Range(0.0, 1000.0));
   t->add_flag("--resume", o->resume, "continue from <out>.ckpt");
+  t->add_option("--init", o->init_model, "start from this seam model's weights (fresh optimiser and schedule)")
+      ->check(CLI::ExistingFile);
   t->add_flag("--no-gnn", *no_gnn, "ablation: no edge refinement");
   t->add_flag("--no-pretrain", *no_pretrain, "ablation: no pairwise pre-training");
   t->add_flag("--plain-cnn", *plain, "ablation: decoders without U-Net skips");

@@ -232,9 +232,22 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
 
   torch::manual_seed(o.seed);
   nn::SeamNet net(o.net);
+  json init_meta;
+  const bool resuming = o.resume && fs::exists(ckpt_path);
+  if (!o.init_model.empty() && !resuming) {
+    std::string meta;
+    nn::SeamNet init = nn::load_seam_net(o.init_model, &meta);
+    const std::string have = nn::seam_net_options_to_json(init->options), want = nn::seam_net_options_to_json(o.net);
+    SEAMNET_CHECK(have == want, o.init_model << ": its network options " << have
+                                             << " differ from the requested " << want
+                                             << " (pass the same --widths and ablation flags)");
+    net = init;
+    init_meta = {{"model", o.init_model}, {"trained", json::parse(meta, nullptr, false).value("trained", json())}};
+    if (o.progress) std::cerr << "starting from the weights of " << o.init_model << "\n";
+  }
   torch::optim::AdamW opt(net->parameters(), torch::optim::AdamWOptions(o.lr).weight_decay(o.weight_decay));
   TrainState st;
-  if (o.resume && fs::exists(ckpt_path)) {
+  if (resuming) {
     st = load_checkpoint(ckpt_path, kCheckpointFormat, nn::seam_net_options_to_json(net->options), *net, opt);
     if (o.progress) std::cerr << "resuming after epoch " << st.epoch << " (step " << st.step << ")\n";
   }
@@ -318,6 +331,7 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
                                        {"initial_weight", o.loss.initial_weight()}}},
                              {"false_pair_ratio", o.sampling.false_pair_ratio},
                              {"false_self_pairs", o.sampling.false_self_pairs},
+                             {"init", init_meta},
                              {"train_garments", train.size()},
                              {"val_garments", val.size()},
                              {"val", seam_scores_json(v)}}}};

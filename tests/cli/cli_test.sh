@@ -110,6 +110,15 @@ if has_command train; then
   expect_output train-seam-tiny "PixelDice"
   check eval-seam-tiny 0 "$BIN" eval seam --cache "$TMP/tiny" --model "$TMP/s.pt" --json "$TMP/s.json" -j 1
   [ -s "$TMP/s.json" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL eval-seam-tiny: no JSON"; }
+  # A warm restart from that model; the architecture must match, else nothing is written.
+  check train-seam-init 0 "$BIN" train seam --cache "$TMP/tiny" --out "$TMP/s3.pt" --init "$TMP/s.pt" \
+    --pretrain-epochs 0 --epochs 1 --widths 4 8 -j 1
+  expect_output train-seam-init "starting from the weights of $TMP/s.pt"
+  check train-seam-init-mismatch 1 "$BIN" train seam --cache "$TMP/tiny" --out "$TMP/s4.pt" --init "$TMP/s.pt" \
+    --pretrain-epochs 0 --epochs 1 --widths 4 8 16 -j 1 -q
+  expect_output train-seam-init-mismatch "differ from the requested"
+  expect_absent train-seam-init-mismatch "$TMP/s4.pt"
+  expect_absent train-seam-init-mismatch "$TMP/s4.pt.csv"
   check train-seam-bad-weight 105 "$BIN" train seam --cache "$TMP/tiny" --out "$TMP/s2.pt" --exclusive-weight -1
   expect_output train-seam-bad-weight "--exclusive-weight"
   expect_absent train-seam-bad-weight "$TMP/s2.pt"

@@ -69,6 +69,9 @@ struct SeamTrainOptions {
   uint64_t seed = 1;
   int threads = 2;
   bool resume = false;
+  /// Non-empty: start from this model file's weights (a warm restart: fresh optimiser and
+  /// learning-rate schedule). Its options must equal `net`; ignored when resuming a checkpoint.
+  std::string init_model;
   int64_t train_limit = 0, val_limit = 0;
   /// > 0: an epoch is this many garments drawn without replacement (seeded per epoch) instead of
   /// the whole training set, so that validation, checkpoints and resume points come often on a CPU.
