@@ -97,6 +97,11 @@ void register_train_seam(CLI::App& train) {
   t->add_flag("--resume", o->resume, "continue from <out>.ckpt");
   t->add_option("--init", o->init_model, "start from this seam model's weights (fresh optimiser and schedule)")
       ->check(CLI::ExistingFile);
+  t->add_option("--stage1-model", o->stage1_model,
+                "train as at inference: this topology model's labels as semantics and its candidate pairs as false pairs")
+      ->check(CLI::ExistingFile);
+  t->add_option("--stage1-threshold", o->stage1_threshold, "--stage1-model: candidate pairs from this probability")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   t->add_flag("--no-gnn", *no_gnn, "ablation: no edge refinement");
   t->add_flag("--no-pretrain", *no_pretrain, "ablation: no pairwise pre-training");
   t->add_flag("--plain-cnn", *plain, "ablation: decoders without U-Net skips");

@@ -58,7 +58,7 @@ std::vector<int> sample_pixels(const raster::CachedGarment& g, int panel) {
 }
 
 SeamSample seam_sample(const raster::CachedGarment& g, std::mt19937* rng, const SeamSampleOptions& o,
-                       const torch::Tensor& semantics) {
+                       const torch::Tensor& semantics, const std::vector<std::pair<int, int>>& hard_pairs) {
   const int64_t n = g.panel_count(), r = g.res_px, plane = r * r;
   const int64_t nc = static_cast<int64_t>(raster::kStage2Channels.size());
   SeamSample s;
@@ -102,6 +102,18 @@ SeamSample seam_sample(const raster::CachedGarment& g, std::mt19937* rng, const 
     }
   }
   if (rng) {
+    int64_t gt_unordered = 0;  // before the hard pairs: the random ones are a ratio of the GT pairs
+    for (const auto& p : pairs) gt_unordered += p.first <= p.second;
+    for (const auto& [a, b] : hard_pairs) {
+      SEAMNET_CHECK(a >= 0 && a < b && b < n, "seam_sample: hard pair (" << a << ", " << b << ") for " << n << " panels");
+      if (listed.count({a, b}) || listed.count({b, a})) continue;
+      listed.insert({a, b});
+      listed.insert({b, a});
+      pairs.emplace_back(a, b);
+      pairs.emplace_back(b, a);
+      index.push_back(-1);
+      index.push_back(-1);
+    }
     std::vector<std::pair<int, int>> free_pairs;
     std::vector<int> free_self;
     for (int a = 0; a < n; ++a) {
@@ -109,8 +121,6 @@ SeamSample seam_sample(const raster::CachedGarment& g, std::mt19937* rng, const 
       for (int b = a + 1; b < n; ++b)
         if (!listed.count({a, b})) free_pairs.emplace_back(a, b);
     }
-    int64_t gt_unordered = 0;
-    for (const auto& p : pairs) gt_unordered += p.first <= p.second;
     const size_t want = static_cast<size_t>(std::llround(o.false_pair_ratio * gt_unordered));
     std::shuffle(free_pairs.begin(), free_pairs.end(), *rng);
     for (size_t k = 0; k < std::min(want, free_pairs.size()); ++k) {
@@ -177,6 +187,38 @@ std::vector<SeamMapObservation> observe_maps(const raster::CachedGarment& g, con
     o.loop_length_cm = panel.descriptors[0];  // raw descriptor 0: perimeter (cm)
     out.push_back(std::move(o));
   }
+  return out;
+}
+
+std::vector<Stage1View> stage1_views(const std::string& topology_model, const std::vector<raster::CachedGarment>& garments,
+                                     double threshold, const std::string& raster_options_json, bool progress) {
+  torch::NoGradGuard no_grad;
+  std::string meta;
+  nn::TopologyNet net = nn::load_topology_net(topology_model, &meta);
+  net->eval();
+  const json m = json::parse(meta, nullptr, false);
+  const json want = json::parse(raster_options_json, nullptr, false);
+  SEAMNET_CHECK(m.is_object() && m.contains("raster") && m["raster"] == want,
+                topology_model << ": trained on other raster options ("
+                               << (m.is_object() && m.contains("raster") ? m["raster"].dump() : std::string("none recorded"))
+                               << ") than the cache (" << raster_options_json << ")");
+  std::vector<Stage1View> out;
+  out.reserve(garments.size());
+  ProgressBar bar("stage 1", static_cast<int64_t>(garments.size()), "garments", progress);
+  for (size_t k = 0; k < garments.size(); ++k) {
+    const TopologySample t = topology_sample(garments[k]);
+    const nn::TopologyOutput o = net->forward(t.inputs.images, t.inputs.descriptors, t.inputs.pair_features);
+    Stage1View v;
+    v.semantics = torch::softmax(o.label_logits, 1).contiguous();
+    const torch::Tensor conn = torch::sigmoid(o.conn_logits).contiguous();
+    const int64_t n = conn.size(0);
+    for (int64_t a = 0; a < n; ++a)
+      for (int64_t b = a + 1; b < n; ++b)
+        if (conn[a][b].item<double>() >= threshold) v.candidates.emplace_back(static_cast<int>(a), static_cast<int>(b));
+    out.push_back(std::move(v));
+    bar.update(static_cast<int64_t>(k + 1));
+  }
+  bar.finish();
   return out;
 }
 
@@ -251,6 +293,21 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
     st = load_checkpoint(ckpt_path, kCheckpointFormat, nn::seam_net_options_to_json(net->options), *net, opt);
     if (o.progress) std::cerr << "resuming after epoch " << st.epoch << " (step " << st.step << ")\n";
   }
+  std::vector<Stage1View> stage1;
+  if (!o.stage1_model.empty()) {
+    stage1 = stage1_views(o.stage1_model, train, o.stage1_threshold, raster_options, o.progress);
+    int64_t candidates = 0, unsewn = 0;
+    for (size_t k = 0; k < train.size(); ++k) {
+      std::set<std::pair<int, int>> sewn;
+      for (const auto& e : train[k].seams) sewn.insert(std::minmax<int>(e.panel, e.partner));
+      candidates += static_cast<int64_t>(stage1[k].candidates.size());
+      for (const auto& c : stage1[k].candidates) unsewn += !sewn.count(c);
+    }
+    if (o.progress)
+      std::cerr << "stage 1: " << candidates << " candidate pairs at p >= " << o.stage1_threshold << ", " << unsewn
+                << " of them not sewn (hard false pairs; " << std::fixed << std::setprecision(2)
+                << static_cast<double>(unsewn) / static_cast<double>(train.size()) << " per garment)\n";
+  }
   CsvLog log(log_path,
              {"epoch", "phase", "step", "lr", "train_loss", "val_pixel_dice", "val_arc_dice", "val_rle",
               "val_overlap", "val_empty_rate", "seconds"},
@@ -285,7 +342,9 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
       std::vector<SeamSample> batch;
       std::vector<nn::SeamGarmentTensors> inputs;
       for (int64_t k = b * o.batch; k < std::min<int64_t>((b + 1) * o.batch, epoch_garments); ++k) {
-        batch.push_back(seam_sample(train[order[static_cast<size_t>(k)]], &rng, o.sampling));
+        const size_t gi = order[static_cast<size_t>(k)];
+        batch.push_back(stage1.empty() ? seam_sample(train[gi], &rng, o.sampling)
+                                       : seam_sample(train[gi], &rng, o.sampling, stage1[gi].semantics, stage1[gi].candidates));
         inputs.push_back(batch.back().inputs);
       }
       torch::Tensor loss = torch::zeros({});
@@ -332,6 +391,8 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
                              {"false_pair_ratio", o.sampling.false_pair_ratio},
                              {"false_self_pairs", o.sampling.false_self_pairs},
                              {"init", init_meta},
+                             {"stage1_model", o.stage1_model},
+                             {"stage1_threshold", o.stage1_threshold},
                              {"train_garments", train.size()},
                              {"val_garments", val.size()},
                              {"val", seam_scores_json(v)}}}};

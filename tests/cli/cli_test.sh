@@ -119,6 +119,14 @@ if has_command train; then
   expect_output train-seam-init-mismatch "differ from the requested"
   expect_absent train-seam-init-mismatch "$TMP/s4.pt"
   expect_absent train-seam-init-mismatch "$TMP/s4.pt.csv"
+  # Training as at inference: the tiny topology model's labels and candidate pairs.
+  check train-seam-stage1 0 "$BIN" train seam --cache "$TMP/tiny" --out "$TMP/s5.pt" --stage1-model "$TMP/t.pt" \
+    --pretrain-epochs 0 --epochs 1 --widths 4 8 -j 1
+  expect_output train-seam-stage1 "stage 1"
+  check train-seam-stage1-not-topology 1 "$BIN" train seam --cache "$TMP/tiny" --out "$TMP/s6.pt" --stage1-model "$TMP/s.pt" \
+    --pretrain-epochs 0 --epochs 1 --widths 4 8 -j 1 -q
+  expect_output train-seam-stage1-not-topology "$TMP/s.pt"
+  expect_absent train-seam-stage1-not-topology "$TMP/s6.pt"
   check train-seam-bad-weight 105 "$BIN" train seam --cache "$TMP/tiny" --out "$TMP/s2.pt" --exclusive-weight -1
   expect_output train-seam-bad-weight "--exclusive-weight"
   expect_absent train-seam-bad-weight "$TMP/s2.pt"

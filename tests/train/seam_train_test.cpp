@@ -2,10 +2,12 @@
 // the best model with metadata, resume, and the evaluator's observations.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 
 #include "nn/nn_test_util.h"
 #include "seamnet/core/error.h"
@@ -70,6 +72,59 @@ TEST(SeamSample, GroundTruthPairsBothOrdersAndFalsePairs) {
   const std::vector<int> px = sample_pixels(g, 0);
   const torch::Tensor boundary = gt.inputs.boundary[0].flatten();
   for (int x : px) EXPECT_GT(boundary[x].item<float>(), 0.5f);
+}
+
+TEST(SeamSample, HardPairsBecomeFalseCandidatesBeforeTheRandomOnes) {
+  const auto train = load_cache(cache_file(cache_dir(), "train"));
+  // tiny_a sews all three of its panel pairs: forget the seams of one pair so that it is free.
+  raster::CachedGarment g = train[0];
+  const int n = g.panel_count();
+  ASSERT_GE(n, 3);
+  const auto first = std::find_if(g.seams.begin(), g.seams.end(), [](const auto& e) { return e.panel != e.partner; });
+  ASSERT_NE(first, g.seams.end());
+  const auto a0 = first->panel, b0 = first->partner;
+  g.seams.erase(std::remove_if(g.seams.begin(), g.seams.end(),
+                               [&](const auto& e) { return (e.panel == a0 && e.partner == b0) || (e.panel == b0 && e.partner == a0); }),
+                g.seams.end());
+  const SeamSample gt = seam_sample(g, nullptr);
+  const int64_t p = gt.inputs.pairs.size(0);
+  std::set<std::pair<int, int>> gt_pairs;
+  for (int64_t k = 0; k < p; ++k)
+    gt_pairs.insert({static_cast<int>(gt.inputs.pairs[k][0].item<int64_t>()), static_cast<int>(gt.inputs.pairs[k][1].item<int64_t>())});
+  // Every unordered pair offered as hard: the GT ones are skipped, the others come in both orders.
+  std::vector<std::pair<int, int>> hard;
+  int free = 0;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      hard.emplace_back(a, b);
+      free += !gt_pairs.count({a, b});
+    }
+  ASSERT_GT(free, 0);
+  SeamSampleOptions o;
+  o.false_pair_ratio = 0;
+  o.false_self_pairs = 0;
+  std::mt19937 rng(3);
+  const torch::Tensor sem = torch::full({n, 12}, 1.0f / 12);
+  const SeamSample s = seam_sample(g, &rng, o, sem, hard);
+  ASSERT_EQ(s.inputs.pairs.size(0), p + 2 * free);
+  std::set<std::pair<int, int>> seen;
+  for (int64_t k = p; k < s.inputs.pairs.size(0); ++k) {
+    const std::pair<int, int> e{static_cast<int>(s.inputs.pairs[k][0].item<int64_t>()), static_cast<int>(s.inputs.pairs[k][1].item<int64_t>())};
+    EXPECT_FALSE(gt_pairs.count(e));
+    EXPECT_TRUE(seen.insert(e).second) << "duplicate candidate pair";
+    EXPECT_FALSE(s.has_truth[k]);
+    EXPECT_EQ(s.targets[k].sum().item<float>(), 0.0f);
+  }
+  EXPECT_NO_THROW(nn::reverse_pair_index(s.inputs.pairs, n));
+  EXPECT_TRUE(torch::equal(s.inputs.semantics, sem));  // given semantics are used as they are
+  // Random false pairs are drawn from what is left: with every pair hard, none remain.
+  o.false_pair_ratio = 10;
+  const SeamSample more = seam_sample(g, &rng, o, sem, hard);
+  EXPECT_EQ(more.inputs.pairs.size(0), p + 2 * free);
+  // Without rng (evaluation), hard pairs are not added; a malformed one is an error.
+  EXPECT_EQ(seam_sample(g, nullptr, o, sem, hard).inputs.pairs.size(0), p);
+  EXPECT_THROW(seam_sample(g, &rng, o, sem, {{1, 0}}), Error);
+  EXPECT_THROW(seam_sample(g, &rng, o, sem, {{0, n}}), Error);
 }
 
 TEST(SeamTrain, BothPhasesBestModelAndResume) {

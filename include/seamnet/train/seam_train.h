@@ -9,6 +9,15 @@
 /// Semantics: the ground-truth one-hot labels in training (uniform for unknown labels), or given
 /// probabilities (stage-1 predictions) in evaluation.
 ///
+/// Training as at inference (`SeamTrainOptions::stage1_model`, `train seam --stage1-model`): a trained
+/// topology net is run once over every training garment before the first epoch; its label
+/// probabilities become the semantics, and every pair it connects with probability ≥
+/// `stage1_threshold` but that has no seam becomes a false candidate pair in every epoch (the random
+/// ones of false_pair_ratio are drawn from the remaining pairs). These are the hard negatives that
+/// inference meets — mostly the mirrored twin of the true partner (left sleeve for the right
+/// armhole) — which random false pairs rarely are. Validation keeps GT semantics and random false
+/// pairs, so the per-epoch scores stay comparable across runs.
+///
 /// Two phases in one run (§4.4): `pretrain_epochs` of pairwise training (SeamNet::forward_pairwise,
 /// the loss on the initial maps I0 only; no GNN), then `epochs` of end-to-end fine-tuning
 /// (SeamNet::forward, seam_loss on I0 and the final maps). Each phase has its own cosine schedule.
@@ -45,9 +54,24 @@ struct SeamSample {
   std::vector<int> seam_index;    ///< #P: index into garment.seams, −1 for a false pair
 };
 
-/// rng == nullptr: GT pairs only. semantics undefined: GT one-hot.
+/// rng == nullptr: GT pairs only. semantics undefined: GT one-hot. hard_pairs (used only with rng):
+/// unordered pairs (a < b) added, both orders, as false pairs when they have no GT seam; they come
+/// before the random false pairs, which are drawn from the pairs neither GT nor hard.
 SeamSample seam_sample(const raster::CachedGarment& garment, std::mt19937* rng,
-                       const SeamSampleOptions& options = {}, const torch::Tensor& semantics = {});
+                       const SeamSampleOptions& options = {}, const torch::Tensor& semantics = {},
+                       const std::vector<std::pair<int, int>>& hard_pairs = {});
+
+/// Stage 1's view of a cached garment, for training stage 2 as at inference.
+struct Stage1View {
+  torch::Tensor semantics;                     ///< [N, 12] label probabilities
+  std::vector<std::pair<int, int>> candidates;  ///< unordered pairs a < b with probability ≥ threshold
+};
+
+/// Runs the topology model (eval mode, no gradients) over the garments. Throws seamnet::Error when
+/// the model cannot be read or was trained on other raster options than `raster_options_json`
+/// (the cache header's).
+std::vector<Stage1View> stage1_views(const std::string& topology_model, const std::vector<raster::CachedGarment>& garments,
+                                     double threshold, const std::string& raster_options_json, bool progress = false);
 
 /// Pixel index (row·R + col) of every boundary sample of panel i: the pixel under the sample's
 /// image position, or the nearest boundary pixel of its 3 × 3 neighbourhood.
@@ -72,6 +96,9 @@ struct SeamTrainOptions {
   /// Non-empty: start from this model file's weights (a warm restart: fresh optimiser and
   /// learning-rate schedule). Its options must equal `net`; ignored when resuming a checkpoint.
   std::string init_model;
+  /// Non-empty: train as at inference with this topology model (see the top of this header).
+  std::string stage1_model;
+  double stage1_threshold = 0.3;
   int64_t train_limit = 0, val_limit = 0;
   /// > 0: an epoch is this many garments drawn without replacement (seeded per epoch) instead of
   /// the whole training set, so that validation, checkpoints and resume points come often on a CPU.
