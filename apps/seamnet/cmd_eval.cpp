@@ -76,19 +76,29 @@ void register_eval_seam(CLI::App& eval) {
   t->add_option("-j,--threads", *threads, "LibTorch threads")->capture_default_str();
   t->add_flag("--no-false-pairs", *no_false, "only the ground-truth pairs (no empty-rate measurement)");
   t->add_flag("--initial", *pairwise, "score the initial maps I0 (pairwise decoder d0) instead");
+  auto stage1_model = std::make_shared<std::string>();
+  t->add_option("--stage1-model", *stage1_model,
+                "semantics from this topology model's label probabilities (as at inference) instead of the GT labels")
+      ->check(CLI::ExistingFile);
   t->callback([=]() {
     nn::set_num_threads(*threads);
     nn::SeamNet net = nn::load_seam_net(*model);
     const std::string file = seamnet::train::cache_file(*cache, *part);
     const auto garments = seamnet::train::load_cache(file, *limit);
     if (garments.empty()) throw Error(file + ": no garments");
-    const auto s = seamnet::train::evaluate_seam(net, garments, *pairwise, !*no_false, {}, true);
+    std::vector<seamnet::train::Stage1View> stage1;
+    if (!stage1_model->empty())
+      stage1 = seamnet::train::stage1_views(*stage1_model, garments, 0.3,
+                                            raster::CacheReader(file).header().options_json, true);
+    const auto s = seamnet::train::evaluate_seam(net, garments, *pairwise, !*no_false, {}, true,
+                                                 stage1_model->empty() ? nullptr : &stage1);
     std::cout << *model << " on " << file << " (" << garments.size() << " garments)\n" << format_seam_scores(s);
     if (!json_out->empty()) {
       Json j = seam_scores_json(s);
       j["model"] = *model;
       j["cache"] = file;
       j["options"] = Json::parse(nn::seam_net_options_to_json(net->options));
+      j["semantics"] = stage1_model->empty() ? std::string("ground truth") : *stage1_model;
       write_file_atomic(*json_out, j.dump(2) + "\n");
     }
   });

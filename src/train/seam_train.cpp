@@ -226,7 +226,9 @@ std::vector<Stage1View> stage1_views(const std::string& topology_model, const st
 
 SeamMetrics::Scores evaluate_seam(nn::SeamNet& net, const std::vector<raster::CachedGarment>& garments,
                                   bool pairwise, bool false_pairs, const SeamSampleOptions& sampling,
-                                  bool progress) {
+                                  bool progress, const std::vector<Stage1View>* stage1) {
+  SEAMNET_CHECK(!stage1 || stage1->size() == garments.size(),
+                "evaluate_seam: " << stage1->size() << " stage-1 views for " << garments.size() << " garments");
   torch::NoGradGuard no_grad;
   const bool was_training = net->is_training();
   net->eval();
@@ -234,7 +236,8 @@ SeamMetrics::Scores evaluate_seam(nn::SeamNet& net, const std::vector<raster::Ca
   std::mt19937 rng(12345);  // fixed: every evaluation sees the same false pairs
   ProgressBar bar("eval", static_cast<int64_t>(garments.size()), "garments", progress);
   for (size_t k = 0; k < garments.size(); ++k) {
-    const SeamSample s = seam_sample(garments[k], false_pairs ? &rng : nullptr, sampling);
+    const SeamSample s = seam_sample(garments[k], false_pairs ? &rng : nullptr, sampling,
+                                     stage1 ? (*stage1)[k].semantics : torch::Tensor());
     const auto& in = s.inputs;
     torch::Tensor probs =
         pairwise ? torch::sigmoid(net->forward_pairwise(in.images, in.descriptors, in.semantics, in.boundary, in.pairs))

@@ -118,9 +118,12 @@ SeamTrainResult train_seam(const SeamTrainOptions& options);
 
 /// Scores the net on garments (eval mode, no gradients). pairwise: the initial maps I0 of
 /// forward_pairwise (pre-training) instead of the full forward. false_pairs: add seeded false
-/// candidate pairs (sampling options) so the empty rate is measured.
+/// candidate pairs (sampling options) so the empty rate is measured. stage1 (#garments, optional):
+/// its label probabilities as the semantics instead of the GT one-hot labels, as at inference
+/// (the pairs stay the GT ones plus the seeded false ones).
 SeamMetrics::Scores evaluate_seam(nn::SeamNet& net, const std::vector<raster::CachedGarment>& garments,
                                   bool pairwise = false, bool false_pairs = true,
-                                  const SeamSampleOptions& sampling = {}, bool progress = false);
+                                  const SeamSampleOptions& sampling = {}, bool progress = false,
+                                  const std::vector<Stage1View>* stage1 = nullptr);
 
 }  // namespace seamnet::train
