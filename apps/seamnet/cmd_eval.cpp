@@ -86,7 +86,7 @@ void register_eval_seam(CLI::App& eval) {
     const std::string file = seamnet::train::cache_file(*cache, *part);
     const auto garments = seamnet::train::load_cache(file, *limit);
     if (garments.empty()) throw Error(file + ": no garments");
-    std::vector<seamnet::train::Stage1View> stage1;
+    std::vector<seamnet::train::Stage1View> stage1;  // only its semantics are used here
     if (!stage1_model->empty())
       stage1 = seamnet::train::stage1_views(*stage1_model, garments, 0.3,
                                             raster::CacheReader(file).header().options_json, true);

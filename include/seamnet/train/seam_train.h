@@ -14,8 +14,8 @@
 /// probabilities become the semantics, and every pair it connects with probability ≥
 /// `stage1_threshold` but that has no seam becomes a false candidate pair in every epoch (the random
 /// ones of false_pair_ratio are drawn from the remaining pairs). These are the hard negatives that
-/// inference meets — mostly the mirrored twin of the true partner (left sleeve for the right
-/// armhole) — which random false pairs rarely are. Validation keeps GT semantics and random false
+/// inference meets — such as the mirrored twin of the true partner (the left sleeve half for the
+/// right armhole) — which random false pairs rarely are. Validation keeps GT semantics and random false
 /// pairs, so the per-epoch scores stay comparable across runs.
 ///
 /// Two phases in one run (§4.4): `pretrain_epochs` of pairwise training (SeamNet::forward_pairwise,
