@@ -88,7 +88,7 @@ void register_eval_seam(CLI::App& eval) {
     if (garments.empty()) throw Error(file + ": no garments");
     std::vector<seamnet::train::Stage1View> stage1;  // only its semantics are used here
     if (!stage1_model->empty())
-      stage1 = seamnet::train::stage1_views(*stage1_model, garments, 0.3,
+      stage1 = seamnet::train::stage1_views(*stage1_model, garments, seamnet::train::SeamTrainOptions().stage1_threshold,
                                             raster::CacheReader(file).header().options_json, true);
     const auto s = seamnet::train::evaluate_seam(net, garments, *pairwise, !*no_false, {}, true,
                                                  stage1_model->empty() ? nullptr : &stage1);

@@ -211,10 +211,10 @@ std::vector<Stage1View> stage1_views(const std::string& topology_model, const st
     Stage1View v;
     v.semantics = torch::softmax(o.label_logits, 1).contiguous();
     const torch::Tensor conn = torch::sigmoid(o.conn_logits).contiguous();
-    const int64_t n = conn.size(0);
-    for (int64_t a = 0; a < n; ++a)
-      for (int64_t b = a + 1; b < n; ++b)
-        if (conn[a][b].item<double>() >= threshold) v.candidates.emplace_back(static_cast<int>(a), static_cast<int>(b));
+    const auto p = conn.accessor<float, 2>();
+    for (int64_t a = 0; a < p.size(0); ++a)
+      for (int64_t b = a + 1; b < p.size(1); ++b)
+        if (p[a][b] >= threshold) v.candidates.emplace_back(static_cast<int>(a), static_cast<int>(b));
     out.push_back(std::move(v));
     bar.update(static_cast<int64_t>(k + 1));
   }
