@@ -140,6 +140,8 @@ void register_eval(CLI::App& app) {
   auto map_threshold = std::make_shared<double>(PredictorOptions().reconstruct.threshold);
   st->add_option("--map-threshold", *map_threshold, "reconstruction: a boundary sample is sewn when its map value reaches this")
       ->capture_default_str();
+  auto no_twins = std::make_shared<bool>(false);
+  st->add_flag("--no-twins", *no_twins, "leave claims of twin partners to exclusive samples (ablation)");
   auto oracle_graph = std::make_shared<bool>(false);
   auto oracle_labels = std::make_shared<bool>(false);
   st->add_flag("--oracle-graph", *oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
@@ -159,7 +161,7 @@ void register_eval(CLI::App& app) {
   st->add_option("--resample-cm", *resample, "resample the boundaries into straight pieces first (robustness)");
   st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min, inclusive, min_segment, matcher, geometric, max_partners,
                 oracle_graph, oracle_labels, pair_exponent, drop_gathering, min_conf, st,
-                map_threshold]() {
+                map_threshold, no_twins]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
     std::string matcher_file = *matcher;
@@ -182,6 +184,7 @@ void register_eval(CLI::App& app) {
       po.reconstruct.min_seam_confidence = *min_conf;
       po.reconstruct.threshold = *map_threshold;
       po.exclusive_samples = !*inclusive;
+      po.resolve_twins = !*no_twins;
       po.reconstruct.min_segment_cm = *min_segment;
       po.matcher_model = matcher_file;
       nn::set_num_threads(1);  // one LibTorch thread per evaluation worker

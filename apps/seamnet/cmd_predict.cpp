@@ -47,6 +47,7 @@ struct Args {
   int threads = 2;
   double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
   int max_partners = PredictorOptions().max_partners;
+  bool no_twins = false;
   LoadOptions load;
 };
 
@@ -98,6 +99,7 @@ void register_predict(CLI::App& app) {
   cmd->add_option("--png", a->png, "PNG preview (one input: its path; batch: flag)")->expected(0, 1);
   cmd->add_option("--models", a->models, "folder with topology.pt and seam.pt (default: the shipped models)");
   cmd->add_option("--threshold", a->threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
+  cmd->add_flag("--no-twins", a->no_twins, "leave claims of twin partners to exclusive samples (ablation)");
   cmd->add_option("--max-partners", a->max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
   cmd->add_option("--resample-cm", a->resample_cm, "resample boundaries into straight pieces of this length first");
   cmd->add_option("-j,--threads", a->threads, "worker threads")->check(CLI::Range(1, 64))->capture_default_str();
@@ -139,6 +141,7 @@ void register_predict(CLI::App& app) {
     po.seam_model = (fs::path(dir) / "seam.pt").string();
     po.connectivity_threshold = a->threshold;
     po.max_partners = a->max_partners;
+    po.resolve_twins = !a->no_twins;
     po.resample_cm = a->resample_cm;
     if (fs::exists(fs::path(dir) / "matcher.json")) po.matcher_model = (fs::path(dir) / "matcher.json").string();
     const int workers = batch ? std::min<int>(a->threads, static_cast<int>(files.size())) : 1;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numeric>
 
 #include "seamnet/core/error.h"
@@ -134,6 +135,112 @@ void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_co
         if (m != best) (*maps[m])[k] = 0.0f;
     }
   }
+}
+
+int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<double>& perimeter_cm,
+                        const std::vector<double>& area_cm2, const Pattern& pattern,
+                        const std::vector<Boundary>& boundaries, const ReconstructOptions& reconstruct,
+                        const TwinOptions& o) {
+  if (evidence.size() < 2) return 0;
+  SEAMNET_CHECK(perimeter_cm.size() == pattern.panels.size() && area_cm2.size() == pattern.panels.size() &&
+                    boundaries.size() == pattern.panels.size(),
+                "resolve_twin_claims: per-panel inputs of different sizes");
+  auto near = [&](double x, double y) { return std::abs(x - y) <= o.tolerance * std::max(std::abs(x), std::abs(y)); };
+  auto twins = [&](int x, int y) {
+    return near(perimeter_cm[static_cast<size_t>(x)], perimeter_cm[static_cast<size_t>(y)]) &&
+           near(area_cm2[static_cast<size_t>(x)], area_cm2[static_cast<size_t>(y)]);
+  };
+  // Real vertices of each panel (stored-loop positions).
+  std::vector<std::vector<double>> vertices(pattern.panels.size());
+  for (size_t i = 0; i < pattern.panels.size(); ++i)
+    for (const auto& [pos, turn] : vertex_turns(pattern.panels[i], boundaries[i]))
+      if (turn >= o.vertex_turn_deg) vertices[i].push_back(pos);
+  // The lengths an interval can have with each end moved to a vertex within reach (an end with no
+  // vertex in reach stays).
+  auto lengths = [&](int panel, const BoundaryInterval& iv) {
+    const double loop = boundaries[static_cast<size_t>(panel)].length();
+    const double reach = std::max(o.min_end_shift_cm, std::min(o.max_end_shift_cm, 0.25 * iv.length_cm));
+    auto ends = [&](double x) {
+      std::vector<double> out;
+      for (double v : vertices[static_cast<size_t>(panel)]) {
+        const double d = std::fmod(std::abs(v - x), loop);
+        if (std::min(d, loop - d) <= reach) out.push_back(v);
+      }
+      if (out.empty()) out.push_back(x);
+      return out;
+    };
+    std::vector<double> out;
+    for (double s0 : ends(iv.start_cm))
+      for (double s1 : ends(iv.start_cm + iv.length_cm)) {
+        const double len = std::fmod(s1 - s0 + 2 * loop, loop);
+        if (len > 0.5 * iv.length_cm && len < 1.5 * iv.length_cm) out.push_back(len);
+      }
+    if (out.empty()) out.push_back(iv.length_cm);
+    return out;
+  };
+  // Relative length mismatch of a pair's seams reconstructed from its evidence alone; < 0: none.
+  std::vector<double> mismatch(evidence.size(), -2.0);
+  auto score = [&](size_t k) {
+    if (mismatch[k] > -2.0) return mismatch[k];
+    double diff = 0, total = 0;
+    for (const Seam& s : reconstruct_seams(pattern, boundaries, {evidence[k]}, reconstruct).seams) {
+      double best = std::numeric_limits<double>::infinity(), longer = 0;
+      for (double la : lengths(s.panel_a, s.a))
+        for (double lb : lengths(s.panel_b, s.b))
+          if (std::abs(la - lb) < best) best = std::abs(la - lb), longer = std::max(la, lb);
+      diff += best;
+      total += longer;
+    }
+    return mismatch[k] = total > 0 ? diff / total : -1.0;
+  };
+  auto reading = [](const PairEvidence& e, int p) -> const std::vector<float>& {
+    return p == e.panel_a ? e.a.prob : e.b.prob;
+  };
+  auto partner = [](const PairEvidence& e, int p) { return p == e.panel_a ? e.panel_b : e.panel_a; };
+  struct Competition {
+    size_t winner, loser;
+    double decisiveness;
+  };
+  std::vector<Competition> competitions;
+  for (size_t x = 0; x < evidence.size(); ++x)
+    for (size_t y = x + 1; y < evidence.size(); ++y) {
+      const PairEvidence &ex = evidence[x], &ey = evidence[y];
+      if (ex.panel_a == ex.panel_b || ey.panel_a == ey.panel_b) continue;
+      for (int p : {ex.panel_a, ex.panel_b}) {
+        if (p != ey.panel_a && p != ey.panel_b) continue;
+        const int qx = partner(ex, p), qy = partner(ey, p);
+        if (qx == qy || !twins(qx, qy)) continue;
+        const std::vector<float>&rx = reading(ex, p), &ry = reading(ey, p);
+        SEAMNET_CHECK(rx.size() == ry.size(), "evidence of one panel read at different samples");
+        size_t on_x = 0, on_y = 0, both = 0;
+        for (size_t k = 0; k < rx.size(); ++k) {
+          on_x += rx[k] >= 0.5f;
+          on_y += ry[k] >= 0.5f;
+          both += rx[k] >= 0.5f && ry[k] >= 0.5f;
+        }
+        const size_t smaller = std::min(on_x, on_y);
+        if (smaller == 0 || static_cast<double>(both) < o.min_overlap * static_cast<double>(smaller)) continue;
+        const double mx = score(x), my = score(y);
+        if (mx < 0 || my < 0 || std::min(mx, my) > o.exact || std::abs(mx - my) < o.margin) continue;
+        competitions.push_back({mx > my ? y : x, mx > my ? x : y, std::abs(mx - my)});
+      }
+    }
+  std::stable_sort(competitions.begin(), competitions.end(),
+                   [](const Competition& u, const Competition& v) { return u.decisiveness > v.decisiveness; });
+  // A competition counts only while neither side has been dropped: the winner of an earlier, more
+  // decisive one might be the loser here, and its loser no longer claims anything.
+  std::vector<bool> dropped(evidence.size(), false);
+  int count = 0;
+  for (const Competition& c : competitions) {
+    if (dropped[c.winner] || dropped[c.loser]) continue;
+    dropped[c.loser] = true;
+    ++count;
+  }
+  std::vector<PairEvidence> kept;
+  for (size_t k = 0; k < evidence.size(); ++k)
+    if (!dropped[k]) kept.push_back(std::move(evidence[k]));
+  evidence = std::move(kept);
+  return count;
 }
 
 Predictor::Predictor(const PredictorOptions& options) : options_(options) {
@@ -274,6 +381,14 @@ Prediction Predictor::predict(const Pattern& pattern, const OracleHints* oracle)
       e.b = read_evidence(in2.panels[b].raster, mp + rev * plane);
     }
     evidence.push_back(std::move(e));
+  }
+  if (options_.resolve_twins) {
+    std::vector<double> perimeter, area;
+    for (const auto& panel : in2.panels) {
+      perimeter.push_back(panel.raster.descriptors.perimeter_cm);
+      area.push_back(panel.raster.descriptors.area_cm2);
+    }
+    resolve_twin_claims(evidence, perimeter, area, pattern, boundaries, options_.reconstruct, options_.twins);
   }
   if (options_.exclusive_samples)
     keep_strongest_per_sample(evidence, static_cast<int>(n), options_.exclusive_pair_exponent);

@@ -651,11 +651,13 @@ void evaluate_maps(SeamNet& net, const std::vector<SyntheticGarment>& garments,
 }
 
 // Trains a tiny net on two garments (both per step, as the paper's batch of 2) until the loss fell
-// 15× and the maps pass the checks below, or for at most kBudgetSeconds. Shared by the two tests.
+// 15× and the maps pass the checks below, or for at most kMaxSteps (a step budget, not a time budget:
+// the result must not depend on how busy the machine is; it converges in 70 steps, ~15 s on 2 cores).
+// Shared by the two tests.
 const OverfitResult& overfit_once() {
   static const OverfitResult result = [] {
     test::set_up(/*seed=*/97);
-    constexpr double kBudgetSeconds = 25;
+    constexpr int kMaxSteps = 150;
     std::mt19937 rng(5);
     const int64_t r = 32;
     // Garment 1: square, triangle, disc with the disc's dart; garment 2: the same shapes in another
@@ -689,7 +691,7 @@ const OverfitResult& overfit_once() {
         evaluate_maps(net, garments, res);
         if (res.worst_false_max < 0.05 && res.worst_true_dice > 0.9) break;
       }
-      if (res.seconds > kBudgetSeconds) break;
+      if (res.steps >= kMaxSteps) break;
       opt.zero_grad();
       loss.backward();
       opt.step();
@@ -708,7 +710,7 @@ const OverfitResult& overfit_once() {
 TEST(SeamNetOverfitTest, LossFallsTenfoldOnTwoSyntheticGarments) {
   const OverfitResult& res = overfit_once();
   EXPECT_LT(res.final_loss, res.initial_loss / 10);
-  EXPECT_LT(res.seconds, 30.0);
+  EXPECT_LT(res.steps, 150) << "did not converge within the step budget";
 }
 
 TEST(SeamNetOverfitTest, FalsePairsDecodeEmptyAndTruePairsMatch) {

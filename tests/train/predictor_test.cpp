@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "nn/nn_test_util.h"
+#include "test_patterns.h"
 #include "seamnet/core/error.h"
 #include "seamnet/io/garmentcode.h"
 #include "seamnet/raster/dataset.h"
@@ -142,6 +143,91 @@ TEST(KeepStrongestPerSample, PairExponentFavoursLikelyPairs) {
   keep_strongest_per_sample(weighted, 3, 1.0);
   EXPECT_EQ(weighted[0].a.prob, (std::vector<float>{0.6f, 0.0f}));  // values kept, not scaled
   EXPECT_EQ(weighted[1].a.prob, (std::vector<float>{0.0f, 0.9f}));  // 0.27 > 0.09 at sample 1
+}
+
+
+// Twin claims. P (20 × 30) has its bottom edge [0, 20] claimed by two pairs: with Q1 (20 × 10), whose
+// top edge [30, 50] is 20 cm long, and with Q2, whose top edge is `q2_width` long. Both readings are
+// sampled every ½ cm and read 0.9 on the claimed stretch.
+struct TwinCase {
+  Pattern pattern;
+  std::vector<Boundary> boundaries;
+  std::vector<PairEvidence> evidence;
+  std::vector<double> perimeter, area;
+};
+
+BoundaryEvidence stretch(double loop, double from, double to) {
+  BoundaryEvidence e;
+  for (double x = 0; x < loop - 1e-9; x += 0.5) {
+    e.position_cm.push_back(x);
+    e.prob.push_back(x >= from - 1e-9 && x <= to + 1e-9 ? 0.9f : 0.0f);
+  }
+  return e;
+}
+
+TwinCase twin_case(double q2_width, double p_from = 0, double p_to = 20) {
+  namespace tp = testing_patterns;
+  TwinCase c;
+  c.pattern.panels = {tp::rect("p", 0, 0, 20, 30), tp::rect("q1", 0, 0, 20, 10), tp::rect("q2", 0, 0, q2_width, 10)};
+  c.boundaries = make_boundaries(c.pattern);
+  c.perimeter = {100, 60, 20 + 2 * q2_width};
+  c.area = {600, 200, 10 * q2_width};
+  for (int q : {1, 2}) {
+    PairEvidence e;
+    e.panel_a = 0, e.panel_b = q, e.pair_probability = 0.9;
+    e.a = stretch(100, q == 1 ? 0 : p_from, q == 1 ? 20 : p_to);
+    const double w = q == 1 ? 20 : q2_width;
+    e.b = stretch(2 * w + 20, w + 10, 2 * w + 10);  // the top edge
+    c.evidence.push_back(e);
+  }
+  return c;
+}
+
+TEST(ResolveTwinClaims, DropsTheTwinWhoseSidesDisagreeInLength) {
+  TwinCase c = twin_case(20.6);  // 0.6 cm longer: mismatch 0.6 / 20.6 = 0.029 against 0
+  const ReconstructOptions ro = PredictorOptions().reconstruct;
+  TwinOptions wide;
+  wide.margin = 0.03;  // 0.029 is not decisive with this margin
+  TwinCase undecided = c;
+  EXPECT_EQ(resolve_twin_claims(undecided.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro, wide), 0);
+  EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), 1);
+  ASSERT_EQ(c.evidence.size(), 1u);
+  EXPECT_EQ(c.evidence[0].panel_b, 1);
+}
+
+TEST(ResolveTwinClaims, LeavesUndecidableAndUnrelatedClaimsAlone) {
+  const ReconstructOptions ro = PredictorOptions().reconstruct;
+  {  // identical copies: equal lengths, nothing to decide
+    TwinCase c = twin_case(20.0);
+    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), 0);
+    EXPECT_EQ(c.evidence.size(), 2u);
+  }
+  {  // partners that are not twins (perimeters 60 and 80)
+    TwinCase c = twin_case(30.0);
+    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), 0);
+  }
+  {  // twins, but claiming different stretches of P (bottom and top edge)
+    TwinCase c = twin_case(20.6, 50, 70);
+    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), 0);
+  }
+  {  // a pair with no seam of its own (Q2's reading empty) is not compared
+    TwinCase c = twin_case(20.6);
+    std::fill(c.evidence[1].b.prob.begin(), c.evidence[1].b.prob.end(), 0.0f);
+    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), 0);
+  }
+  {  // both mismatched (neither within `exact`): undecided
+    TwinCase c = twin_case(20.6);
+    c.evidence[0].b = stretch(60, 30, 48);  // Q1's claim 18 cm, P's 20 cm (no vertex within reach)
+    TwinOptions o;
+    o.max_end_shift_cm = 1.0;
+    o.min_end_shift_cm = 1.0;
+    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro, o), 0);
+  }
+  {  // per-panel inputs must fit the pattern
+    TwinCase c = twin_case(20.6);
+    c.area.pop_back();
+    EXPECT_THROW(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), Error);
+  }
 }
 
 }  // namespace

@@ -9,8 +9,9 @@
 ///  4. SeamNet with p_i as the semantics: one map per candidate pair on panel i's boundary.
 ///  5. Evidence per unordered pair: the map of (a, b) read at a's S boundary samples, the map of
 ///     (b, a) at b's, at the samples' stored-loop positions (reconstruct.h); c_ab as the pair
-///     probability; self pairs only when confident (self_pair_min_confidence); then, per panel
-///     and sample, only the strongest map keeps its value (exclusive_samples). reconstruct_seams
+///     probability; self pairs only when confident (self_pair_min_confidence); claims of twin
+///     partners on one stretch decided by length (resolve_twins); then, per panel and sample, only
+///     the strongest map keeps its value (exclusive_samples). reconstruct_seams
 ///     turns it into seams.
 /// Nothing but the panels' geometry is read: names, stitches, labels and placement of the input
 /// never reach the networks (build_garment_input enforces it).
@@ -24,6 +25,26 @@
 #include "seamnet/reconstruct/reconstruct.h"
 
 namespace seamnet {
+
+/// Settings of resolve_twin_claims (chosen on gcd val, docs/RESULTS.md "Twin claims").
+struct TwinOptions {
+  /// Two panels are twins when their perimeters and their areas each agree within this share.
+  double tolerance = 0.03;
+  /// A claim on the shared panel overlaps when at least this share of the smaller claim's
+  /// on-samples (value ≥ ½) is also on in the other.
+  double min_overlap = 0.5;
+  /// The winner's relative length mismatch must be at most `exact`, the loser's at least
+  /// `margin` larger; otherwise the claim stays undecided (exclusive samples split it as before).
+  double exact = 0.004;
+  double margin = 0.005;
+  /// When the sides' lengths are compared, each seam end may move to any boundary vertex that
+  /// turns by at least `vertex_turn_deg` (the vertices an edge was merely split at turn by ~0)
+  /// within a quarter of the seam's length, clamped to [min_end_shift_cm, max_end_shift_cm]; the
+  /// best-agreeing choice counts (an end with no vertex in reach stays).
+  double vertex_turn_deg = 3.0;
+  double min_end_shift_cm = 1.5;
+  double max_end_shift_cm = 5.0;
+};
 
 struct PredictorOptions {
   std::string topology_model = "models/topology.pt";
@@ -50,6 +71,10 @@ struct PredictorOptions {
   bool exclusive_samples = true;
   /// α of keep_strongest_per_sample: maps compete by value · p_pair^α (0: by value alone).
   double exclusive_pair_exponent = 0;
+  /// Before exclusive samples, a stretch that two twin partners claim goes to the pair whose sides
+  /// have equal lengths (resolve_twin_claims). Measured in docs/RESULTS.md ("Twin claims").
+  bool resolve_twins = true;
+  TwinOptions twins;
   /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
   /// to CAD exports that come as dense polylines).
   double resample_cm = 0;
@@ -90,6 +115,24 @@ struct Prediction {
 /// the stage-1 connection probability; 1 for self pairs): a doubtful candidate pair loses the
 /// samples to a likely one. The kept values themselves are unchanged.
 void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_count, double pair_exponent = 0);
+
+/// Mirror twins: a sleeve's front and back halves (or a left and a right piece) have nearly the
+/// same outline, and the seam net cannot tell which of the two an armhole belongs to: both pairs
+/// (torso, front half) and (torso, back half) claim the same armhole samples, and exclusive
+/// samples would cut it into pieces shared between them. One-to-one seams join sides of equal
+/// length, and twins usually differ by a few millimetres. So for every two pairs (p, q1), (p, q2)
+/// whose partners q1 ≠ q2 are twins (TwinOptions::tolerance) and whose claims on p overlap
+/// (min_overlap), each pair's seams are reconstructed from its evidence alone and the relative
+/// length mismatch Σ|L_a − L_b| / Σ max(L_a, L_b) is computed, with every seam end allowed to move
+/// to a nearby real vertex (the map's ends are only pixel-exact); when one pair's mismatch is at
+/// most `exact` and the other's larger by at least `margin`, the other pair is dropped. The most
+/// decisive competitions go first; a dropped pair competes no more; a pair with no seam of its own
+/// is not compared. Identical copies (equal lengths) stay undecided. `perimeter_cm`, `area_cm2`:
+/// per panel. Returns the number of dropped pairs.
+int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<double>& perimeter_cm,
+                        const std::vector<double>& area_cm2, const Pattern& pattern,
+                        const std::vector<Boundary>& boundaries, const ReconstructOptions& reconstruct,
+                        const TwinOptions& options = {});
 
 /// The GarmentInputOptions encoded in a model's metadata (the cache header's options JSON).
 raster::GarmentInputOptions input_options_from_json(const std::string& json);
