@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -137,10 +138,46 @@ void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_co
   }
 }
 
+std::vector<std::vector<double>> real_vertices(const Pattern& pattern, const raster::CanonOptions& canon,
+                                               double turn_deg) {
+  raster::CanonOptions plain = canon;
+  plain.resample_spacing_cm = 0;  // the outline's own junctions, not a resampling's
+  std::vector<std::vector<double>> out;
+  for (const Panel& panel : pattern.panels) {
+    const raster::CanonicalBoundary b(panel, plain);
+    const double loop = b.length();
+    auto ends = [&](int j) {
+      const auto& piece = b.pieces()[static_cast<size_t>(j)];
+      return std::array<double, 2>{std::fmod(piece.stored_from_cm, loop),
+                                   std::fmod(piece.stored_from_cm + piece.stored_len_cm, loop)};
+    };
+    auto same = [&](double x, double y) {
+      const double d = std::abs(x - y);
+      return std::min(d, loop - d) < 1e-6;
+    };
+    std::vector<double> v;
+    const int n = b.piece_count();
+    for (int j = 0; j < n; ++j) {
+      if (b.turn_deg(j) < turn_deg) continue;
+      // The junction of pieces j − 1 and j: the stored end the two share (the canonical loop may
+      // run against the stored one).
+      const auto here = ends(j), before = ends((j + n - 1) % n);
+      for (double x : here)
+        if (n == 1 || same(x, before[0]) || same(x, before[1])) {
+          v.push_back(x);
+          break;
+        }
+    }
+    std::sort(v.begin(), v.end());
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<double>& perimeter_cm,
-                        const std::vector<double>& area_cm2, const Pattern& pattern,
-                        const std::vector<Boundary>& boundaries, const ReconstructOptions& reconstruct,
-                        const TwinOptions& o) {
+                        const std::vector<double>& area_cm2, const std::vector<std::vector<double>>& vertices,
+                        const Pattern& pattern, const std::vector<Boundary>& boundaries,
+                        const ReconstructOptions& reconstruct, const TwinOptions& o) {
   if (evidence.size() < 2) return 0;
   SEAMNET_CHECK(perimeter_cm.size() == pattern.panels.size() && area_cm2.size() == pattern.panels.size() &&
                     boundaries.size() == pattern.panels.size(),
@@ -150,11 +187,8 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
     return near(perimeter_cm[static_cast<size_t>(x)], perimeter_cm[static_cast<size_t>(y)]) &&
            near(area_cm2[static_cast<size_t>(x)], area_cm2[static_cast<size_t>(y)]);
   };
-  // Real vertices of each panel (stored-loop positions).
-  std::vector<std::vector<double>> vertices(pattern.panels.size());
-  for (size_t i = 0; i < pattern.panels.size(); ++i)
-    for (const auto& [pos, turn] : vertex_turns(pattern.panels[i], boundaries[i]))
-      if (turn >= o.vertex_turn_deg) vertices[i].push_back(pos);
+  SEAMNET_CHECK(vertices.size() == pattern.panels.size(), "resolve_twin_claims: vertices of "
+                                                              << vertices.size() << " panels for " << pattern.panels.size());
   // The lengths an interval can have with each end moved to a vertex within reach (an end with no
   // vertex in reach stays).
   auto lengths = [&](int panel, const BoundaryInterval& iv) {
@@ -388,7 +422,9 @@ Prediction Predictor::predict(const Pattern& pattern, const OracleHints* oracle)
       perimeter.push_back(panel.raster.descriptors.perimeter_cm);
       area.push_back(panel.raster.descriptors.area_cm2);
     }
-    resolve_twin_claims(evidence, perimeter, area, pattern, boundaries, options_.reconstruct, options_.twins);
+    resolve_twin_claims(evidence, perimeter, area,
+                        real_vertices(pattern, seam_input_.canon, options_.twins.vertex_turn_deg), pattern,
+                        boundaries, options_.reconstruct, options_.twins);
   }
   if (options_.exclusive_samples)
     keep_strongest_per_sample(evidence, static_cast<int>(n), options_.exclusive_pair_exponent);

@@ -154,6 +154,7 @@ struct TwinCase {
   std::vector<Boundary> boundaries;
   std::vector<PairEvidence> evidence;
   std::vector<double> perimeter, area;
+  std::vector<std::vector<double>> vertices;
 };
 
 BoundaryEvidence stretch(double loop, double from, double to) {
@@ -170,6 +171,7 @@ TwinCase twin_case(double q2_width, double p_from = 0, double p_to = 20) {
   TwinCase c;
   c.pattern.panels = {tp::rect("p", 0, 0, 20, 30), tp::rect("q1", 0, 0, 20, 10), tp::rect("q2", 0, 0, q2_width, 10)};
   c.boundaries = make_boundaries(c.pattern);
+  c.vertices = real_vertices(c.pattern, {}, 3.0);
   c.perimeter = {100, 60, 20 + 2 * q2_width};
   c.area = {600, 200, 10 * q2_width};
   for (int q : {1, 2}) {
@@ -183,14 +185,31 @@ TwinCase twin_case(double q2_width, double p_from = 0, double p_to = 20) {
   return c;
 }
 
+TEST(RealVertices, SplitOnlyVerticesAreNotVertices) {
+  namespace tp = testing_patterns;
+  Pattern p;
+  // A 20 × 30 rectangle whose bottom edge is split at x = 10, counter-clockwise and clockwise.
+  p.panels = {tp::polygon("ccw", {{0, 0}, {10, 0}, {20, 0}, {20, 30}, {0, 30}}),
+              tp::polygon("cw", {{0, 0}, {0, 30}, {20, 30}, {20, 0}, {10, 0}})};
+  const auto v = real_vertices(p, {}, 3.0);
+  ASSERT_EQ(v.size(), 2u);
+  const std::vector<double> ccw{0, 20, 50, 70}, cw{0, 30, 50, 80};
+  ASSERT_EQ(v[0].size(), ccw.size());
+  ASSERT_EQ(v[1].size(), cw.size());
+  for (size_t k = 0; k < ccw.size(); ++k) {
+    EXPECT_NEAR(v[0][k], ccw[k], 1e-9);
+    EXPECT_NEAR(v[1][k], cw[k], 1e-9);
+  }
+}
+
 TEST(ResolveTwinClaims, DropsTheTwinWhoseSidesDisagreeInLength) {
   TwinCase c = twin_case(20.6);  // 0.6 cm longer: mismatch 0.6 / 20.6 = 0.029 against 0
   const ReconstructOptions ro = PredictorOptions().reconstruct;
   TwinOptions wide;
   wide.margin = 0.03;  // 0.029 is not decisive with this margin
   TwinCase undecided = c;
-  EXPECT_EQ(resolve_twin_claims(undecided.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro, wide), 0);
-  EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), 1);
+  EXPECT_EQ(resolve_twin_claims(undecided.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro, wide), 0);
+  EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro), 1);
   ASSERT_EQ(c.evidence.size(), 1u);
   EXPECT_EQ(c.evidence[0].panel_b, 1);
 }
@@ -199,21 +218,21 @@ TEST(ResolveTwinClaims, LeavesUndecidableAndUnrelatedClaimsAlone) {
   const ReconstructOptions ro = PredictorOptions().reconstruct;
   {  // identical copies: equal lengths, nothing to decide
     TwinCase c = twin_case(20.0);
-    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), 0);
+    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro), 0);
     EXPECT_EQ(c.evidence.size(), 2u);
   }
   {  // partners that are not twins (perimeters 60 and 80)
     TwinCase c = twin_case(30.0);
-    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), 0);
+    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro), 0);
   }
   {  // twins, but claiming different stretches of P (bottom and top edge)
     TwinCase c = twin_case(20.6, 50, 70);
-    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), 0);
+    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro), 0);
   }
   {  // a pair with no seam of its own (Q2's reading empty) is not compared
     TwinCase c = twin_case(20.6);
     std::fill(c.evidence[1].b.prob.begin(), c.evidence[1].b.prob.end(), 0.0f);
-    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), 0);
+    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro), 0);
   }
   {  // both mismatched (neither within `exact`): undecided
     TwinCase c = twin_case(20.6);
@@ -221,12 +240,12 @@ TEST(ResolveTwinClaims, LeavesUndecidableAndUnrelatedClaimsAlone) {
     TwinOptions o;
     o.max_end_shift_cm = 1.0;
     o.min_end_shift_cm = 1.0;
-    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro, o), 0);
+    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro, o), 0);
   }
   {  // per-panel inputs must fit the pattern
     TwinCase c = twin_case(20.6);
     c.area.pop_back();
-    EXPECT_THROW(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.pattern, c.boundaries, ro), Error);
+    EXPECT_THROW(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro), Error);
   }
 }
 

@@ -37,9 +37,8 @@ struct TwinOptions {
   /// `margin` larger; otherwise the claim stays undecided (exclusive samples split it as before).
   double exact = 0.004;
   double margin = 0.005;
-  /// When the sides' lengths are compared, each seam end may move to any boundary vertex that
-  /// turns by at least `vertex_turn_deg` (the vertices an edge was merely split at turn by ~0)
-  /// within a quarter of the seam's length, clamped to [min_end_shift_cm, max_end_shift_cm]; the
+  /// When the sides' lengths are compared, each seam end may move to any real vertex (real_vertices
+  /// with `vertex_turn_deg`) within a quarter of the seam's length, clamped to [min_end_shift_cm, max_end_shift_cm]; the
   /// best-agreeing choice counts (an end with no vertex in reach stays).
   double vertex_turn_deg = 3.0;
   double min_end_shift_cm = 1.5;
@@ -128,11 +127,19 @@ void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_co
 /// most `exact` and the other's larger by at least `margin`, the other pair is dropped. The most
 /// decisive competitions go first; a dropped pair competes no more; a pair with no seam of its own
 /// is not compared. Identical copies (equal lengths) stay undecided. `perimeter_cm`, `area_cm2`:
-/// per panel. Returns the number of dropped pairs.
+/// per panel; `vertices`: per panel, the stored-loop positions seam ends may move to
+/// (real_vertices). Returns the number of dropped pairs.
 int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<double>& perimeter_cm,
-                        const std::vector<double>& area_cm2, const Pattern& pattern,
-                        const std::vector<Boundary>& boundaries, const ReconstructOptions& reconstruct,
-                        const TwinOptions& options = {});
+                        const std::vector<double>& area_cm2, const std::vector<std::vector<double>>& vertices,
+                        const Pattern& pattern, const std::vector<Boundary>& boundaries,
+                        const ReconstructOptions& reconstruct, const TwinOptions& options = {});
+
+/// Per panel, the stored-loop positions of the canonical boundary's junctions (raster/canonical.h:
+/// the vertices an edge was merely split at are merged away, as a real CAD export has none) where
+/// the outline turns by at least `turn_deg` — tangent-continuous junctions (GarmentCode's re-fitted
+/// halves of a split curve) turn by ~0. Without resampling, whatever `canon` says.
+std::vector<std::vector<double>> real_vertices(const Pattern& pattern, const raster::CanonOptions& canon,
+                                               double turn_deg);
 
 /// The GarmentInputOptions encoded in a model's metadata (the cache header's options JSON).
 raster::GarmentInputOptions input_options_from_json(const std::string& json);
