@@ -180,15 +180,13 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
                         const ReconstructOptions& reconstruct, const TwinOptions& o) {
   if (evidence.size() < 2) return 0;
   SEAMNET_CHECK(perimeter_cm.size() == pattern.panels.size() && area_cm2.size() == pattern.panels.size() &&
-                    boundaries.size() == pattern.panels.size(),
+                    vertices.size() == pattern.panels.size() && boundaries.size() == pattern.panels.size(),
                 "resolve_twin_claims: per-panel inputs of different sizes");
   auto near = [&](double x, double y) { return std::abs(x - y) <= o.tolerance * std::max(std::abs(x), std::abs(y)); };
   auto twins = [&](int x, int y) {
     return near(perimeter_cm[static_cast<size_t>(x)], perimeter_cm[static_cast<size_t>(y)]) &&
            near(area_cm2[static_cast<size_t>(x)], area_cm2[static_cast<size_t>(y)]);
   };
-  SEAMNET_CHECK(vertices.size() == pattern.panels.size(), "resolve_twin_claims: vertices of "
-                                                              << vertices.size() << " panels for " << pattern.panels.size());
   // The lengths an interval can have with each end moved to a vertex within reach (an end with no
   // vertex in reach stays).
   auto lengths = [&](int panel, const BoundaryInterval& iv) {
