@@ -138,13 +138,9 @@ void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_co
   }
 }
 
-std::vector<std::vector<double>> real_vertices(const Pattern& pattern, const raster::CanonOptions& canon,
-                                               double turn_deg) {
-  raster::CanonOptions plain = canon;
-  plain.resample_spacing_cm = 0;  // the outline's own junctions, not a resampling's
+std::vector<std::vector<double>> real_vertices(const std::vector<raster::CanonicalBoundary>& panels, double turn_deg) {
   std::vector<std::vector<double>> out;
-  for (const Panel& panel : pattern.panels) {
-    const raster::CanonicalBoundary b(panel, plain);
+  for (const raster::CanonicalBoundary& b : panels) {
     const double loop = b.length();
     auto ends = [&](int j) {
       const auto& piece = b.pieces()[static_cast<size_t>(j)];
@@ -420,8 +416,16 @@ Prediction Predictor::predict(const Pattern& pattern, const OracleHints* oracle)
       perimeter.push_back(panel.raster.descriptors.perimeter_cm);
       area.push_back(panel.raster.descriptors.area_cm2);
     }
-    resolve_twin_claims(evidence, perimeter, area,
-                        real_vertices(pattern, seam_input_.canon, options_.twins.vertex_turn_deg), pattern,
+    // The outline's own junctions: stage 2's canonical boundaries unless they were resampled.
+    std::vector<raster::CanonicalBoundary> canon;
+    if (seam_input_.canon.resample_spacing_cm > 0) {
+      raster::CanonOptions plain = seam_input_.canon;
+      plain.resample_spacing_cm = 0;
+      canon = raster::canonicalise(pattern, plain);
+    } else {
+      for (const auto& panel : in2.panels) canon.push_back(panel.boundary);
+    }
+    resolve_twin_claims(evidence, perimeter, area, real_vertices(canon, options_.twins.vertex_turn_deg), pattern,
                         boundaries, options_.reconstruct, options_.twins);
   }
   if (options_.exclusive_samples)

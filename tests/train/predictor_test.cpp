@@ -171,7 +171,7 @@ TwinCase twin_case(double q2_width, double p_from = 0, double p_to = 20) {
   TwinCase c;
   c.pattern.panels = {tp::rect("p", 0, 0, 20, 30), tp::rect("q1", 0, 0, 20, 10), tp::rect("q2", 0, 0, q2_width, 10)};
   c.boundaries = make_boundaries(c.pattern);
-  c.vertices = real_vertices(c.pattern, {}, 3.0);
+  c.vertices = real_vertices(raster::canonicalise(c.pattern), 3.0);
   c.perimeter = {100, 60, 20 + 2 * q2_width};
   c.area = {600, 200, 10 * q2_width};
   for (int q : {1, 2}) {
@@ -191,7 +191,7 @@ TEST(RealVertices, SplitOnlyVerticesAreNotVertices) {
   // A 20 × 30 rectangle whose bottom edge is split at x = 10, counter-clockwise and clockwise.
   p.panels = {tp::polygon("ccw", {{0, 0}, {10, 0}, {20, 0}, {20, 30}, {0, 30}}),
               tp::polygon("cw", {{0, 0}, {0, 30}, {20, 30}, {20, 0}, {10, 0}})};
-  const auto v = real_vertices(p, {}, 3.0);
+  const auto v = real_vertices(raster::canonicalise(p), 3.0);
   ASSERT_EQ(v.size(), 2u);
   const std::vector<double> ccw{0, 20, 50, 70}, cw{0, 30, 50, 80};
   ASSERT_EQ(v[0].size(), ccw.size());

@@ -26,7 +26,7 @@
 
 namespace seamnet {
 
-/// Settings of resolve_twin_claims (chosen on gcd val, docs/RESULTS.md "Twin claims").
+/// Settings of resolve_twin_claims (chosen on gcd val, docs/RESULTS.md "Session 7: twin claims decided by length").
 struct TwinOptions {
   /// Two panels are twins when their perimeters and their areas each agree within this share.
   double tolerance = 0.03;
@@ -71,7 +71,8 @@ struct PredictorOptions {
   /// α of keep_strongest_per_sample: maps compete by value · p_pair^α (0: by value alone).
   double exclusive_pair_exponent = 0;
   /// Before exclusive samples, a stretch that two twin partners claim goes to the pair whose sides
-  /// have equal lengths (resolve_twin_claims). Measured in docs/RESULTS.md ("Twin claims").
+  /// have equal lengths (resolve_twin_claims). Measured in docs/RESULTS.md ("Session 7: twin claims
+  /// decided by length").
   bool resolve_twins = true;
   TwinOptions twins;
   /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
@@ -137,9 +138,8 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
 /// Per panel, the stored-loop positions of the canonical boundary's junctions (raster/canonical.h:
 /// the vertices an edge was merely split at are merged away, as a real CAD export has none) where
 /// the outline turns by at least `turn_deg` — tangent-continuous junctions (GarmentCode's re-fitted
-/// halves of a split curve) turn by ~0. Without resampling, whatever `canon` says.
-std::vector<std::vector<double>> real_vertices(const Pattern& pattern, const raster::CanonOptions& canon,
-                                               double turn_deg);
+/// halves of a split curve) turn by ~0. Pass boundaries canonicalised without resampling.
+std::vector<std::vector<double>> real_vertices(const std::vector<raster::CanonicalBoundary>& panels, double turn_deg);
 
 /// The GarmentInputOptions encoded in a model's metadata (the cache header's options JSON).
 raster::GarmentInputOptions input_options_from_json(const std::string& json);
