@@ -1,4 +1,5 @@
 // seamnet info FILE: what a pattern contains — panels, edges, lengths, labels, seams by type.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -28,11 +29,26 @@ void register_info(CLI::App& app) {
       format = pattern.extra["properties"]["source_format"].get<std::string>();
     std::printf("  format: %s, units_in_meter %g, %zu panels, %zu stitches, %zu seams\n", format.c_str(),
                 pattern.units_in_meter, pattern.panels.size(), pattern.stitches.size(), seams.size());
-    std::printf("  %-24s %5s %11s %11s %5s  %s\n", "panel", "edges", "perimeter", "area", "loop", "label");
+    bool any_grain = false;
+    for (const Panel& p : pattern.panels) any_grain = any_grain || p.marks.grain_line.size() >= 2;
+    std::printf("  %-24s %5s %11s %11s %5s %s %s\n", "panel", "edges", "perimeter", "area", "loop",
+                any_grain ? " grain" : "", " label");
     for (size_t i = 0; i < pattern.panels.size(); ++i) {
       const Panel& p = pattern.panels[i];
-      std::printf("  %-24s %5zu %8.2f cm %8.1f cm² %4s  %s\n", p.name.c_str(), p.edges.size(), p.perimeter(),
-                  std::abs(p.signed_area()), boundaries[i].is_clockwise() ? "cw" : "ccw",
+      std::string grain;
+      if (any_grain) {
+        char buf[16] = "     -";
+        if (p.marks.grain_line.size() >= 2) {
+          const Vec2 d = p.marks.grain_line.back() - p.marks.grain_line.front();
+          double deg = std::atan2(d.y(), d.x()) * 180.0 / M_PI;  // the line's angle, folded into [0, 180)
+          if (deg < 0) deg += 180.0;
+          if (deg >= 180.0) deg -= 180.0;
+          std::snprintf(buf, sizeof buf, " %4.0f°", deg);
+        }
+        grain = buf;
+      }
+      std::printf("  %-24s %5zu %8.2f cm %8.1f cm² %4s %s  %s\n", p.name.c_str(), p.edges.size(), p.perimeter(),
+                  std::abs(p.signed_area()), boundaries[i].is_clockwise() ? "cw" : "ccw", grain.c_str(),
                   label_name(label_from_name(pattern, static_cast<int>(i))));
     }
     std::map<SeamType, int> by_type;

@@ -7,6 +7,7 @@
 // reported with its name and skipped; the exit code is then 1. Outputs are written atomically,
 // so a failure leaves nothing half-written.
 #include <atomic>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -48,6 +49,7 @@ struct Args {
   double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
   int max_partners = PredictorOptions().max_partners;
   bool no_twins = false;
+  std::string orientation = "grain";
   LoadOptions load;
 };
 
@@ -61,6 +63,7 @@ void predict_one(const Predictor& predictor, const Args& a, const std::string& i
   info.label_confidence = p.label_confidence;
   info.connectivity = p.connectivity;
   info.model = predictor.description();
+  info.turn_deg = p.turn_deg;
   const std::string json = to_stitched_json(stitched, info).dump(2) + "\n";
   RenderInput r;
   r.pattern = &stitched.pattern;
@@ -83,7 +86,14 @@ void predict_one(const Predictor& predictor, const Args& a, const std::string& i
   }
   if (!a.quiet) {
     std::cerr << in << ": " << pattern.panels.size() << " panels, " << p.candidate_pairs.size()
-              << " candidate pairs, " << p.seams.size() << " seams → " << json_out << "\n";
+              << " candidate pairs, " << p.seams.size() << " seams";
+    if (p.turn_deg != 0 || p.halved_pieces > 0) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " (seen turned by %.1f° to stand on its grain lines, %d symmetric piece%s as halves)",
+                    p.turn_deg, p.halved_pieces, p.halved_pieces == 1 ? "" : "s");
+      std::cerr << buf;
+    }
+    std::cerr << " → " << json_out << "\n";
     for (const std::string& w : p.warnings) std::cerr << "  warning: " << w << "\n";
   }
 }
@@ -100,6 +110,11 @@ void register_predict(CLI::App& app) {
   cmd->add_option("--models", a->models, "folder with topology.pt and seam.pt (default: the shipped models)");
   cmd->add_option("--threshold", a->threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
   cmd->add_flag("--no-twins", a->no_twins, "leave claims of twin partners to exclusive samples (ablation)");
+  cmd->add_option("--orientation", a->orientation,
+                  "grain: turn the pattern so grain lines (DXF) stand vertical, the way stage 1 is surer of; "
+                  "as-read: never turn")
+      ->check(CLI::IsMember({"grain", "as-read"}))
+      ->capture_default_str();
   cmd->add_option("--max-partners", a->max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
   cmd->add_option("--resample-cm", a->resample_cm, "resample boundaries into straight pieces of this length first");
   cmd->add_option("-j,--threads", a->threads, "worker threads")->check(CLI::Range(1, 64))->capture_default_str();
@@ -142,6 +157,7 @@ void register_predict(CLI::App& app) {
     po.connectivity_threshold = a->threshold;
     po.max_partners = a->max_partners;
     po.resolve_twins = !a->no_twins;
+    po.orientation = a->orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
     po.resample_cm = a->resample_cm;
     if (fs::exists(fs::path(dir) / "matcher.json")) po.matcher_model = (fs::path(dir) / "matcher.json").string();
     const int workers = batch ? std::min<int>(a->threads, static_cast<int>(files.size())) : 1;

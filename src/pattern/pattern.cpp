@@ -39,6 +39,22 @@ Vec3 Panel::to_3d(const Vec2& p) const {
   return rx * ry * rz * Vec3(p.x(), p.y(), 0) + translation;
 }
 
+Pattern rotated(const Pattern& pattern, double angle_deg) {
+  Pattern out = pattern;
+  const double a = angle_deg * M_PI / 180.0;
+  const Eigen::Rotation2Dd r(a);
+  for (Panel& p : out.panels) {
+    for (Vec2& v : p.vertices) v = r * v;
+    for (Edge& e : p.edges) e.curve = e.curve.transformed(1.0, a, Vec2::Zero());
+    for (Vec2& v : p.marks.notches) v = r * v;
+    for (Vec2& v : p.marks.drill_holes) v = r * v;
+    for (auto& line : p.marks.internal_lines)
+      for (Vec2& v : line) v = r * v;
+    for (Vec2& v : p.marks.grain_line) v = r * v;
+  }
+  return out;
+}
+
 int Panel::split_edge(int k, double t) {
   SEAMNET_CHECK(k >= 0 && k < static_cast<int>(edges.size()), "split_edge: edge " << k << " out of range");
   SEAMNET_CHECK(t > 0 && t < 1, "split_edge: parameter " << t << " not inside (0, 1)");

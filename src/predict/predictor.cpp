@@ -297,7 +297,139 @@ std::string Predictor::description() const {
   return d;
 }
 
-Prediction Predictor::predict(const Pattern& pattern, const OracleHints* oracle) const {
+double grain_turn(const Pattern& pattern) {
+  double c2 = 0, s2 = 0;  // Σ length · (cos 2φ, sin 2φ): directions, not vectors (φ and φ + 180° agree)
+  for (const Panel& p : pattern.panels) {
+    if (p.marks.grain_line.size() < 2) continue;
+    const Vec2 d = p.marks.grain_line.back() - p.marks.grain_line.front();
+    const double len = d.norm();
+    if (len < 0.1) continue;
+    const double phi = std::atan2(d.y(), d.x());
+    c2 += len * std::cos(2 * phi);
+    s2 += len * std::sin(2 * phi);
+  }
+  if (c2 == 0 && s2 == 0) return std::numeric_limits<double>::quiet_NaN();
+  const double phi_deg = 0.5 * std::atan2(s2, c2) * 180.0 / M_PI;  // [−90, 90]
+  double t = 90.0 - phi_deg;                                      // [0, 180]
+  if (t > 90.0) t -= 180.0;                                        // (−90, 90]
+  return t;
+}
+
+namespace {
+
+// Greedily by confidence, the seams the stitch writer accepts (two seams may still share an edge
+// after vertex snapping); what is dropped goes to `warnings`.
+std::vector<Seam> writable_seams(const Pattern& pattern, std::vector<Seam> seams, std::vector<std::string>& warnings) {
+  try {
+    apply_seams(pattern, seams);
+    return seams;
+  } catch (const Error&) {
+  }
+  std::stable_sort(seams.begin(), seams.end(), [](const Seam& x, const Seam& y) { return x.confidence > y.confidence; });
+  std::vector<Seam> kept;
+  for (const Seam& s : seams) {
+    kept.push_back(s);
+    try {
+      apply_seams(pattern, kept);
+    } catch (const Error&) {
+      kept.pop_back();
+      warnings.push_back("dropped a seam between panels '" + pattern.panels[s.panel_a].name + "' and '" +
+                         pattern.panels[s.panel_b].name + "' that shared an edge with a more confident one");
+    }
+  }
+  return kept;
+}
+
+bool is_skirt(int label) {
+  return label == static_cast<int>(PanelLabel::kFrontSkirt) || label == static_cast<int>(PanelLabel::kBackSkirt);
+}
+
+}  // namespace
+
+Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) const {
+  if (options_.orientation == Orientation::kGrain) {
+    const double turn = grain_turn(input);
+    if (std::isfinite(turn)) return predict_turned(input, turn);
+  }
+  return predict_as_given(input, oracle);
+}
+
+Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) const {
+  const Pattern turned = rotated(input, turn_deg);
+  HalvedPattern halved;
+  if (options_.split_halves) {
+    halved = split_halves(turned, options_.halves);
+    if (halved.split_count > 0) {
+      // Stage 1 on the halves: pieces it reads as skirt panels stay whole.
+      torch::NoGradGuard no_grad;
+      const nn::TopologyOutput t = stage1(raster::build_garment_input(halved.pattern, topology_input_));
+      const torch::Tensor top = std::get<1>(t.label_logits.max(1));
+      HalvesOptions again = options_.halves;
+      again.keep_whole.assign(input.panels.size(), false);
+      bool any = false;
+      for (size_t i = 0; i < halved.origin.size(); ++i)
+        if (halved.origin[i].is_half && is_skirt(top[static_cast<int64_t>(i)].item<int>())) {
+          again.keep_whole[static_cast<size_t>(halved.origin[i].whole)] = true;
+          any = true;
+        }
+      if (any) halved = split_halves(turned, again);
+    }
+  }
+  if (halved.split_count == 0) {
+    Prediction out = predict_as_given(turned, nullptr);
+    out.turn_deg = turn_deg;
+    return out;
+  }
+  const Prediction h = predict_as_given(halved.pattern, nullptr);
+  // Back on the input's panels: a piece takes the label of its surer half, a pair the highest
+  // probability of its halves' pairs.
+  const size_t n = input.panels.size();
+  Prediction out;
+  out.connectivity_threshold = h.connectivity_threshold;
+  out.turn_deg = turn_deg;
+  out.halved_pieces = halved.split_count;
+  out.labels.assign(n, kUnknownLabel);
+  out.label_confidence.assign(n, -1.0);
+  out.connectivity.assign(n, std::vector<double>(n, 0.0));
+  for (size_t i = 0; i < halved.origin.size(); ++i) {
+    const size_t w = static_cast<size_t>(halved.origin[i].whole);
+    if (h.label_confidence[i] > out.label_confidence[w]) {
+      out.label_confidence[w] = h.label_confidence[i];
+      out.labels[w] = h.labels[i];
+    }
+    for (size_t j = 0; j < halved.origin.size(); ++j) {
+      const size_t v = static_cast<size_t>(halved.origin[j].whole);
+      if (v != w) out.connectivity[w][v] = std::max(out.connectivity[w][v], h.connectivity[i][j]);
+    }
+  }
+  for (const auto& [a, b] : h.candidate_pairs) {
+    const std::pair<int, int> p(halved.origin[static_cast<size_t>(a)].whole, halved.origin[static_cast<size_t>(b)].whole);
+    if (std::find(out.candidate_pairs.begin(), out.candidate_pairs.end(), p) == out.candidate_pairs.end())
+      out.candidate_pairs.push_back(p);
+  }
+  out.warnings = h.warnings;
+  out.seams = writable_seams(input, seams_on_wholes(halved, input, h.seams), out.warnings);
+  out.seconds_stage1 = h.seconds_stage1;
+  out.seconds_stage2 = h.seconds_stage2;
+  out.seconds_reconstruct = h.seconds_reconstruct;
+  return out;
+}
+
+nn::TopologyOutput Predictor::stage1(const raster::GarmentInput& in1) const {
+  const int64_t n = in1.panel_count();
+  auto [images1, desc1] = panel_tensors(in1, raster::kStage1Channels.data(),
+                                        static_cast<int>(raster::kStage1Channels.size()), topology_input_.raster);
+  torch::Tensor pairs1 = torch::empty({n, n, features::kNumPairFeatures});
+  for (int64_t i = 0; i < n; ++i)
+    for (int64_t j = 0; j < n; ++j) {
+      const auto& f = in1.pair(static_cast<int>(i), static_cast<int>(j));
+      const float v[4] = {f.cos_theta, f.sin_theta, f.consistency, f.similarity};
+      std::copy(v, v + 4, pairs1.data_ptr<float>() + (i * n + j) * 4);
+    }
+  return topology_->forward(images1, desc1, pairs1);
+}
+
+Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle) const {
   torch::NoGradGuard no_grad;
   Prediction out;
   out.connectivity_threshold = threshold_;
@@ -310,16 +442,7 @@ Prediction Predictor::predict(const Pattern& pattern, const OracleHints* oracle)
   const int64_t n = in1.panel_count();
 
   // Stage 1.
-  auto [images1, desc1] = panel_tensors(in1, raster::kStage1Channels.data(),
-                                        static_cast<int>(raster::kStage1Channels.size()), topology_input_.raster);
-  torch::Tensor pairs1 = torch::empty({n, n, features::kNumPairFeatures});
-  for (int64_t i = 0; i < n; ++i)
-    for (int64_t j = 0; j < n; ++j) {
-      const auto& f = in1.pair(static_cast<int>(i), static_cast<int>(j));
-      const float v[4] = {f.cos_theta, f.sin_theta, f.consistency, f.similarity};
-      std::copy(v, v + 4, pairs1.data_ptr<float>() + (i * n + j) * 4);
-    }
-  const nn::TopologyOutput t = topology_->forward(images1, desc1, pairs1);
+  const nn::TopologyOutput t = stage1(in1);
   torch::Tensor label_probs = torch::softmax(t.label_logits, 1);
   const torch::Tensor conn = torch::sigmoid(t.conn_logits);
   out.connectivity.assign(static_cast<size_t>(n), std::vector<double>(static_cast<size_t>(n), 0.0));
@@ -432,25 +555,8 @@ Prediction Predictor::predict(const Pattern& pattern, const OracleHints* oracle)
     keep_strongest_per_sample(evidence, static_cast<int>(n), options_.exclusive_pair_exponent);
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
   out.warnings = std::move(rec.warnings);
-  // The stitch writer must accept the seams. Should two still share an edge after vertex
-  // snapping, keep them greedily by confidence and report what was dropped.
-  try {
-    apply_seams(pattern, rec.seams);
-    out.seams = std::move(rec.seams);
-  } catch (const Error&) {
-    std::stable_sort(rec.seams.begin(), rec.seams.end(),
-                     [](const Seam& x, const Seam& y) { return x.confidence > y.confidence; });
-    for (const Seam& s : rec.seams) {
-      out.seams.push_back(s);
-      try {
-        apply_seams(pattern, out.seams);
-      } catch (const Error&) {
-        out.seams.pop_back();
-        out.warnings.push_back("dropped a seam between panels '" + pattern.panels[s.panel_a].name + "' and '" +
-                               pattern.panels[s.panel_b].name + "' that shared an edge with a more confident one");
-      }
-    }
-  }
+  // The stitch writer must accept the seams.
+  out.seams = writable_seams(pattern, std::move(rec.seams), out.warnings);
   out.seconds_reconstruct = since(t_rec);
   return out;
 }

@@ -151,6 +151,7 @@ Json seamnet_block(const StitchedPattern& sp, const PredictionInfo& info) {
   block["version"] = 1;
   if (!info.model.empty()) block["model"] = info.model;
   block["positions"] = "cm along the stored loop from the start of edge 0";
+  if (info.turn_deg != 0) block["turn_deg"] = info.turn_deg;
   Json panels = Json::object();
   for (size_t i = 0; i < p.panels.size(); ++i) {
     Json pj = Json::object();

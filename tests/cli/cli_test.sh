@@ -41,6 +41,9 @@ expect_output info-good "front skirt"
 
 # A bad pattern: the message names the file and the element.
 sed 's/"endpoints": \[2, 3\]/"endpoints": [2, 9]/' "$DATA/gc/two_panels.json" >"$TMP/bad.json"
+check info-grain 0 "$BIN" info "$DATA/dxf/entities_english.dxf"
+expect_output info-grain "grain"
+expect_output info-grain "90°"
 check info-bad 1 "$BIN" info "$TMP/bad.json"
 expect_output info-bad "$TMP/bad.json: pattern.panels.front.edges[2].endpoints[1]: vertex index 9 out of range"
 check info-missing 1 "$BIN" info "$TMP/nope.json"
@@ -176,6 +179,10 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
     [ "$(ls "$TMP"/dxf/*_stitched.svg | wc -l)" -eq "$n_dxf" ] && pass=$((pass + 1)) \
       || { fail=$((fail + 1)); echo "FAIL predict-dxf: not every DXF got a picture"; }
   fi
+  check predict-as-read 0 "$BIN" predict "$DATA/dxf/entities_english.dxf" -o "$TMP/asread.json" --orientation as-read -j 1
+  check predict-bad-orientation 105 "$BIN" predict "$DATA/dxf/entities_english.dxf" -o "$TMP/badorient.json" --orientation sideways
+  expect_output predict-bad-orientation "sideways"
+  expect_absent predict-bad-orientation "$TMP/badorient.json"
   check predict-batch-svg-path 1 "$BIN" predict "$DATA/gc" -o "$TMP/batch2" --svg "$TMP/x.svg"
   expect_absent predict-batch-svg-path "$TMP/batch2"
 fi

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -71,6 +72,59 @@ TEST_F(PredictorTest, RunsEndToEndAndWritesALoadablePattern) {
   const Prediction again = predictor.predict(anon);
   EXPECT_EQ(again.labels, pred.labels);
   EXPECT_EQ(again.seams.size(), pred.seams.size());
+}
+
+// CAD input (grain lines along x): seen turned upright, the symmetric piece as halves; the result
+// is on the input's panels and geometry.
+TEST_F(PredictorTest, CadPiecesAreSeenUprightAndAsHalvesButReportedWhole) {
+  const std::string dir = make_models("cad", 0.0);
+  PredictorOptions o;
+  o.topology_model = dir + "/topology.pt";
+  o.seam_model = dir + "/seam.pt";
+  o.connectivity_threshold = 0.0;
+  o.self_pair_min_confidence = 0.0;
+  o.reconstruct.min_seam_confidence = 0.0;
+  const Predictor predictor(o);
+  Pattern p;
+  // A symmetric body piece lying on its side (top toward +x) and a band.
+  p.panels = {testing_patterns::polygon("body", {{0, -20}, {30, -20}, {40, -15}, {50, -8}, {50, 8}, {40, 15}, {30, 20}, {0, 20}}),
+              testing_patterns::rect("band", 0, 30, 40, 6)};
+  for (Panel& panel : p.panels) panel.marks.grain_line = {Vec2(5, 0), Vec2(25, 0)};
+  const Prediction pred = predictor.predict(p);
+  EXPECT_DOUBLE_EQ(pred.turn_deg, 90.0);
+  EXPECT_EQ(pred.halved_pieces, 1);
+  ASSERT_EQ(pred.labels.size(), 2u);
+  ASSERT_EQ(pred.connectivity.size(), 2u);
+  for (const auto& [a, b] : pred.candidate_pairs) EXPECT_TRUE(a <= b && b < 2);
+  for (const Seam& s : pred.seams) {
+    EXPECT_TRUE(s.panel_a >= 0 && s.panel_b < 2);
+    EXPECT_LE(s.a.length_cm, p.panels[s.panel_a].perimeter());
+  }
+  EXPECT_NO_THROW(apply_seams(p, pred.seams));
+
+  PredictorOptions plain = o;
+  plain.orientation = Orientation::kAsRead;
+  const Prediction as_read = Predictor(plain).predict(p);
+  EXPECT_EQ(as_read.turn_deg, 0.0);
+  EXPECT_EQ(as_read.halved_pieces, 0);
+}
+
+TEST(GrainTurn, StandsTheDominantGrainUpright) {
+  Pattern p;
+  p.panels = {testing_patterns::square("a", 10), testing_patterns::square("b", 10)};
+  EXPECT_TRUE(std::isnan(grain_turn(p)));  // no grain lines (GarmentCode): no turn
+  p.panels[0].marks.grain_line = {Vec2(0, 0), Vec2(10, 0)};
+  EXPECT_DOUBLE_EQ(grain_turn(p), 90.0);  // along x: the top toward +x goes up
+  p.panels[0].marks.grain_line = {Vec2(10, 0), Vec2(0, 0)};
+  EXPECT_DOUBLE_EQ(grain_turn(p), 90.0);  // a line has no direction
+  p.panels[0].marks.grain_line = {Vec2(0, 0), Vec2(0, 10)};
+  EXPECT_NEAR(grain_turn(p), 0.0, 1e-12);
+  p.panels[0].marks.grain_line = {Vec2(0, 0), Vec2(10, 10)};
+  EXPECT_NEAR(grain_turn(p), 45.0, 1e-9);
+  // The longer line dominates.
+  p.panels[0].marks.grain_line = {Vec2(0, 0), Vec2(30, 0)};
+  p.panels[1].marks.grain_line = {Vec2(0, 0), Vec2(0, 10)};
+  EXPECT_NEAR(grain_turn(p), 90.0, 1e-9);
 }
 
 TEST_F(PredictorTest, MissingModelNamesTheFile) {

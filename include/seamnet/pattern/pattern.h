@@ -86,6 +86,11 @@ struct Pattern {
   int panel_index(const std::string& name) const;  ///< −1 when absent
 };
 
+/// The same pattern turned by `angle_deg` (counter-clockwise in the Y-up frame) about each panel's
+/// local origin: vertices, curves and marks. Loop order, lengths and arc-length positions are
+/// unchanged, so seams found on the turned copy apply to the original as they are.
+Pattern rotated(const Pattern& pattern, double angle_deg);
+
 /// Throws seamnet::Error when the panel is not one closed loop or has degenerate geometry.
 void validate_panel(const Panel& panel);
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "seamnet/nn/seam_net.h"
+#include "seamnet/pattern/halves.h"
 #include "seamnet/nn/topology_net.h"
 #include "seamnet/raster/garment_input.h"
 #include "seamnet/reconstruct/reconstruct.h"
@@ -45,7 +46,33 @@ struct TwinOptions {
   double max_end_shift_cm = 5.0;
 };
 
+/// How the predictor prepares a pattern for the networks. GarmentCode panels (the training data)
+/// stand upright (Y up, along the body) and every piece cut on the fold is drawn as two halves.
+/// CAD systems lay pieces out for cutting: the Gerber exports in ../shared/data/dxf all have the
+/// grain line along x with the piece's top toward +x, and give cut-on-fold pieces whole.
+enum class Orientation {
+  kAsRead,  ///< the networks see the geometry as read
+  /// When panels carry grain lines (DXF layer 7, so only CAD input): the whole pattern is turned
+  /// by grain_turn so that the grain stands vertical, the top toward +x going up; then, with
+  /// PredictorOptions::split_halves, symmetric pieces are cut into halves (halves.h). No grain
+  /// lines (GarmentCode, SVG): as read.
+  kGrain,
+};
+
+/// The counter-clockwise turn (degrees, in (−90, 90]) that makes the pattern's dominant grain
+/// direction vertical, +x going to +y when the grain runs along x: the axial mean of the panels'
+/// grain lines weighted by their lengths (lines shorter than 1 mm ignored). NaN when no panel has
+/// a grain line.
+double grain_turn(const Pattern& pattern);
+
 struct PredictorOptions {
+  /// See Orientation; the turn applied is reported in Prediction::turn_deg.
+  Orientation orientation = Orientation::kGrain;
+  /// With Orientation::kGrain on CAD input: cut symmetric pieces into halves for the networks and
+  /// map the seams back (split_halves / seams_on_wholes). A piece whose halves stage 1 reads as
+  /// skirt panels is left whole (GarmentCode draws skirt panels whole).
+  bool split_halves = true;
+  HalvesOptions halves;
   std::string topology_model = "models/topology.pt";
   std::string seam_model = "models/seam.pt";
   /// Connectivity threshold of the candidate graph. Lower than the topology model's own best-E-F1
@@ -104,6 +131,10 @@ struct Prediction {
   std::vector<Seam> seams;
   std::vector<std::string> warnings;
   double connectivity_threshold = 0.5;
+  /// Counter-clockwise turn (degrees) applied to the pattern before the networks (Orientation).
+  double turn_deg = 0;
+  /// Pieces the networks saw as two halves (PredictorOptions::split_halves).
+  int halved_pieces = 0;
   /// Wall time of the steps (s): inputs + stage 1, stage 2 (seam maps), reconstruction + writer check.
   double seconds_stage1 = 0, seconds_stage2 = 0, seconds_reconstruct = 0;
 };
@@ -172,6 +203,11 @@ class Predictor {
   mutable nn::TopologyNet topology_{nullptr};
   mutable nn::SeamNet seam_{nullptr};
   raster::GarmentInputOptions topology_input_, seam_input_;
+  nn::TopologyOutput stage1(const raster::GarmentInput& in) const;
+  /// The pipeline on the geometry as given (no turn, no halves).
+  Prediction predict_as_given(const Pattern& pattern, const OracleHints* oracle) const;
+  /// Turned CAD input: halves where they apply, results on the input's panels.
+  Prediction predict_turned(const Pattern& input, double turn_deg) const;
   double threshold_ = 0.5;
 };
 

@@ -24,6 +24,9 @@ struct PredictionInfo {
   std::vector<double> label_confidence;          ///< per panel (may be empty)
   std::vector<std::vector<double>> connectivity; ///< #P by #P probabilities (may be empty)
   std::string model;                             ///< what produced the prediction
+  /// Counter-clockwise turn (degrees) the networks saw the pattern under (Prediction::turn_deg);
+  /// written as `turn_deg` when not 0. The output geometry is the input's, unturned.
+  double turn_deg = 0;
 };
 
 struct StitchedPattern {

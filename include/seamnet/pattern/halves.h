@@ -1,0 +1,66 @@
+#pragma once
+/// Pieces cut on the fold, shown to the networks as GarmentCode would draw them.
+///
+/// CAD exports give a piece that is cut on the fold (a T-shirt front, a one-piece sleeve) as one
+/// whole, mirror-symmetric outline. GarmentCode — all our training data — draws every such piece as
+/// two halves sewn along the centre line, and the networks have never seen the whole outline (on
+/// the DXF exports a whole front is read as a skirt, docs/RESULTS.md "CAD pieces"). split_halves
+/// cuts each symmetric piece along its vertical axis of symmetry into a left and a right half;
+/// seams_on_wholes maps the seams found on the halves back to the whole pieces: positions on a
+/// half's outline are positions on the whole's (same direction, shifted), the cut itself is the
+/// fold and carries no seam, and a seam between the two halves of one piece becomes a self-stitch
+/// of that piece (a one-piece sleeve's underarm).
+
+#include <vector>
+
+#include "seamnet/pattern/pattern.h"
+#include "seamnet/seams/seam.h"
+
+namespace seamnet {
+
+struct HalvesOptions {
+  /// A piece is symmetric when its outline mirrored about the vertical line through its bounding
+  /// box centre lies within this share of the box width of the outline, on average (one-piece
+  /// sleeves, whose front and back caps differ a little, measure 0.8 %; GMH1006F18).
+  double max_asymmetry = 0.015;
+  /// Bands, cuffs and other near-rectangles stay whole (GarmentCode has them whole too): a piece
+  /// whose area exceeds this share of its bounding box is not split.
+  double max_box_fill = 0.9;
+  /// Pieces narrower than this (cm) stay whole.
+  double min_width_cm = 10.0;
+  /// Per input panel (or empty): true keeps that piece whole whatever its shape.
+  std::vector<bool> keep_whole;
+};
+
+/// Where a panel of the split pattern comes from.
+struct HalfOrigin {
+  int whole = -1;        ///< index of the input panel
+  bool is_half = false;  ///< false: the input panel as it is
+  /// For a half: its outline's positions [0, length_cm) are the whole's positions
+  /// [from_cm, from_cm + length_cm) (wrapping); the rest of its outline is the cut (the fold).
+  double from_cm = 0;
+  double length_cm = 0;
+};
+
+struct HalvedPattern {
+  Pattern pattern;                 ///< halves in place of the symmetric pieces, the rest unchanged
+  std::vector<HalfOrigin> origin;  ///< per panel of `pattern`
+  int split_count = 0;             ///< number of pieces cut in two
+};
+
+/// Mean distance (cm) of the panel's outline, mirrored about x = axis_x, to the outline, over
+/// points every ~0.5 cm.
+double mirror_asymmetry_cm(const Panel& panel, double axis_x);
+
+/// Cuts every symmetric piece (HalvesOptions) along x = its bounding-box centre. The halves are
+/// named "<name>#1" (from the first crossing of the axis along the stored loop) and "<name>#2",
+/// keep the loop direction, placement and extra fields, start at a crossing, and close with a
+/// straight cut. Pieces the axis crosses other than exactly twice stay whole.
+HalvedPattern split_halves(const Pattern& pattern, const HalvesOptions& options = {});
+
+/// Seams of `halved.pattern` on the input panels. A side that lies mostly (> 10 %) on a cut is
+/// dropped with its seam; a smaller overlap is trimmed. Seams between panels that map to one piece
+/// become self-stitches.
+std::vector<Seam> seams_on_wholes(const HalvedPattern& halved, const Pattern& input, const std::vector<Seam>& seams);
+
+}  // namespace seamnet

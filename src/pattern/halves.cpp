@@ -1,0 +1,181 @@
+#include "seamnet/pattern/halves.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "seamnet/core/error.h"
+#include "seamnet/geometry/boundary.h"
+
+namespace seamnet {
+namespace {
+
+double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+
+struct Crossing {
+  int edge = 0;
+  double t = 0;
+};
+
+// Where the loop crosses x = c, in loop order. A point on the axis counts as right of it, so a
+// vertex on the axis is one crossing, not two.
+std::vector<Crossing> axis_crossings(const Panel& panel, double c) {
+  constexpr int kSamples = 32;
+  std::vector<Crossing> out;
+  for (size_t k = 0; k < panel.edges.size(); ++k) {
+    const Curve& curve = panel.edges[k].curve;
+    auto right = [&](double t) { return curve.point(t).x() >= c; };
+    for (int i = 0; i < kSamples; ++i) {
+      double lo = static_cast<double>(i) / kSamples, hi = static_cast<double>(i + 1) / kSamples;
+      const bool side = right(lo);
+      if (right(hi) == side) continue;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (right(mid) == side ? lo : hi) = mid;
+      }
+      out.push_back({static_cast<int>(k), hi});
+    }
+  }
+  return out;
+}
+
+// Curve restricted to [t0, t1] ⊆ [0, 1].
+Curve sub_curve(const Curve& c, double t0, double t1) {
+  Curve right = t0 > 0 ? c.split(t0).second : c;
+  if (t1 >= 1) return right;
+  const double u = (t1 - t0) / (1 - t0);
+  return right.split(u).first;
+}
+
+// The loop from crossing `from` to crossing `to` (forward), then the cut back to `from`.
+Panel half_panel(const Panel& whole, const Crossing& from, const Crossing& to, const std::string& name) {
+  constexpr double kTiny = 1e-9;
+  const int e = static_cast<int>(whole.edges.size());
+  std::vector<Curve> pieces;
+  auto add = [&](const Curve& c) {
+    if (c.length() > kTiny) pieces.push_back(c);
+  };
+  if (from.edge == to.edge && from.t < to.t) {
+    add(sub_curve(whole.edges[from.edge].curve, from.t, to.t));
+  } else {
+    add(sub_curve(whole.edges[from.edge].curve, from.t, 1.0));
+    for (int k = (from.edge + 1) % e; k != to.edge; k = (k + 1) % e) add(whole.edges[k].curve);
+    add(sub_curve(whole.edges[to.edge].curve, 0.0, to.t));
+  }
+  SEAMNET_CHECK(!pieces.empty(), name << ": empty half");
+  pieces.push_back(Curve::line(pieces.back().end(), pieces.front().start()));
+  Panel half;
+  half.name = name;
+  half.translation = whole.translation;
+  half.rotation_deg = whole.rotation_deg;
+  half.extra = whole.extra;
+  const int n = static_cast<int>(pieces.size());
+  for (int i = 0; i < n; ++i) {
+    half.vertices.push_back(pieces[i].start());
+    half.edges.push_back(Edge{i, (i + 1) % n, pieces[i], Json::object()});
+  }
+  return half;
+}
+
+}  // namespace
+
+double mirror_asymmetry_cm(const Panel& panel, double axis_x) {
+  const Boundary b(panel);
+  const std::vector<Vec2> outline = b.polyline(0.02);
+  const int n = std::max(64, static_cast<int>(b.length() / 0.5));
+  double sum = 0;
+  for (const Vec2& p : b.sample_uniform(n)) {
+    const Vec2 m(2 * axis_x - p.x(), p.y());
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i + 1 < outline.size(); ++i) best = std::min(best, segment_distance(m, outline[i], outline[i + 1]));
+    best = std::min(best, segment_distance(m, outline.back(), outline.front()));
+    sum += best;
+  }
+  return sum / n;
+}
+
+HalvedPattern split_halves(const Pattern& pattern, const HalvesOptions& options) {
+  HalvedPattern out;
+  out.pattern = pattern;
+  out.pattern.panels.clear();
+  for (size_t w = 0; w < pattern.panels.size(); ++w) {
+    const Panel& panel = pattern.panels[w];
+    auto keep_whole = [&]() {
+      out.pattern.panels.push_back(panel);
+      out.origin.push_back({static_cast<int>(w), false, 0, 0});
+    };
+    const auto [lo, hi] = panel.bbox();
+    const double width = hi.x() - lo.x(), height = hi.y() - lo.y();
+    const double axis = 0.5 * (lo.x() + hi.x());
+    const bool forced = w < options.keep_whole.size() && options.keep_whole[w];
+    if (forced || width < options.min_width_cm || std::abs(panel.signed_area()) > options.max_box_fill * width * height ||
+        mirror_asymmetry_cm(panel, axis) > options.max_asymmetry * width) {
+      keep_whole();
+      continue;
+    }
+    const std::vector<Crossing> x = axis_crossings(panel, axis);
+    if (x.size() != 2) {
+      keep_whole();
+      continue;
+    }
+    const Boundary b(panel);
+    const double s0 = b.position(x[0].edge, x[0].t), s1 = b.position(x[1].edge, x[1].t);
+    try {
+      Panel h1 = half_panel(panel, x[0], x[1], panel.name + "#1");
+      Panel h2 = half_panel(panel, x[1], x[0], panel.name + "#2");
+      validate_panel(h1);
+      validate_panel(h2);
+      out.pattern.panels.push_back(std::move(h1));
+      out.origin.push_back({static_cast<int>(w), true, s0, s1 - s0});
+      out.pattern.panels.push_back(std::move(h2));
+      out.origin.push_back({static_cast<int>(w), true, s1, b.length() - (s1 - s0)});
+      ++out.split_count;
+    } catch (const Error&) {
+      keep_whole();
+    }
+  }
+  return out;
+}
+
+std::vector<Seam> seams_on_wholes(const HalvedPattern& halved, const Pattern& input, const std::vector<Seam>& seams) {
+  std::vector<double> half_length(halved.pattern.panels.size()), whole_length(input.panels.size());
+  for (size_t i = 0; i < halved.pattern.panels.size(); ++i) half_length[i] = Boundary(halved.pattern.panels[i]).length();
+  for (size_t i = 0; i < input.panels.size(); ++i) whole_length[i] = Boundary(input.panels[i]).length();
+  // One side on its whole; false when the side lies mostly on the cut.
+  auto map_side = [&](int panel, BoundaryInterval& iv) {
+    const HalfOrigin& o = halved.origin[static_cast<size_t>(panel)];
+    if (!o.is_half) return true;
+    const double lh = half_length[static_cast<size_t>(panel)];
+    const double s = std::fmod(std::fmod(iv.start_cm, lh) + lh, lh), e = s + iv.length_cm;
+    // The outline's own part repeats at [0, L) and [lh, lh + L).
+    double best_lo = 0, best_len = 0;
+    for (double base : {0.0, lh}) {
+      const double a = std::max(s, base), z = std::min(e, base + o.length_cm);
+      if (z - a > best_len) {
+        best_len = z - a;
+        best_lo = a - base;
+      }
+    }
+    if (best_len < 0.9 * iv.length_cm) return false;
+    const double lw = whole_length[static_cast<size_t>(o.whole)];
+    iv.start_cm = std::fmod(o.from_cm + best_lo, lw);
+    iv.length_cm = best_len;
+    return true;
+  };
+  std::vector<Seam> out;
+  for (Seam s : seams) {
+    if (!map_side(s.panel_a, s.a) || !map_side(s.panel_b, s.b)) continue;
+    s.panel_a = halved.origin[static_cast<size_t>(s.panel_a)].whole;
+    s.panel_b = halved.origin[static_cast<size_t>(s.panel_b)].whole;
+    if (s.panel_a == s.panel_b) s.type = SeamType::kSelf;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace seamnet

@@ -1,0 +1,145 @@
+// Cut-on-fold pieces as halves (halves.h) and turning a pattern (pattern.h `rotated`).
+#include "seamnet/pattern/halves.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_patterns.h"
+#include "seamnet/geometry/boundary.h"
+
+namespace seamnet {
+namespace {
+
+using testing_patterns::make_panel;
+using testing_patterns::polygon;
+using testing_patterns::rect;
+
+// A T-shirt-front-like piece symmetric about x = 0, counter-clockwise: hem (0), side, armhole,
+// shoulder, a cubic neckline symmetric about the axis, shoulder, armhole, side. The axis crosses
+// the hem at its middle (t = ½) and the neckline at t = ½, where the cubic is at y = 44.
+Panel front(const std::string& name = "front") {
+  const Vec2 a(-20, 0), b(20, 0), c(20, 30), c2(15, 40), d(8, 50), e(-8, 50), f2(-15, 40), f(-20, 30);
+  return make_panel(name, {Curve::line(a, b), Curve::line(b, c), Curve::line(c, c2), Curve::line(c2, d),
+                           Curve::cubic(d, {4, 42}, {-4, 42}, e), Curve::line(e, f2), Curve::line(f2, f),
+                           Curve::line(f, a)});
+}
+
+TEST(SplitHalves, CutsASymmetricPieceIntoTwoHalvesThatTraceItsOutline) {
+  Pattern p;
+  p.panels = {front(), rect("band", 30, 0, 40, 6)};
+  const HalvedPattern h = split_halves(p);
+  ASSERT_EQ(h.split_count, 1);
+  ASSERT_EQ(h.pattern.panels.size(), 3u);
+  EXPECT_EQ(h.pattern.panels[0].name, "front#1");
+  EXPECT_EQ(h.pattern.panels[1].name, "front#2");
+  EXPECT_EQ(h.pattern.panels[2].name, "band");  // a rectangle stays whole
+  EXPECT_FALSE(h.origin[2].is_half);
+  EXPECT_EQ(h.origin[2].whole, 1);
+
+  const Boundary whole(p.panels[0]);
+  double area = 0;
+  for (int k = 0; k < 2; ++k) {
+    const Panel& half = h.pattern.panels[k];
+    const HalfOrigin& o = h.origin[k];
+    EXPECT_TRUE(o.is_half);
+    EXPECT_EQ(o.whole, 0);
+    EXPECT_NO_THROW(validate_panel(half));
+    const Boundary hb(half);
+    // The outline part is the whole's, position for position; the rest is the cut, 44 cm.
+    EXPECT_NEAR(hb.length() - o.length_cm, 44.0, 1e-6);
+    for (double u : {0.0, 0.1, 0.37, 0.5, 0.9, 0.999}) {
+      const double s = u * o.length_cm;
+      EXPECT_LT((hb.point_at(s) - whole.point_at(o.from_cm + s)).norm(), 1e-7) << "half " << k << " at " << s;
+    }
+    EXPECT_EQ(hb.is_clockwise(), whole.is_clockwise());  // loop direction kept
+    area += std::abs(half.signed_area());
+  }
+  EXPECT_NEAR(area, std::abs(p.panels[0].signed_area()), 1e-6);
+  EXPECT_NEAR(h.origin[0].length_cm + h.origin[1].length_cm, whole.length(), 1e-9);
+  // The first crossing along the loop is the hem's middle (20 cm from vertex 0).
+  EXPECT_NEAR(h.origin[0].from_cm, 20.0, 1e-9);
+}
+
+TEST(SplitHalves, LeavesAsymmetricNarrowAndChosenPiecesWhole) {
+  Pattern p;
+  p.panels = {polygon("skewed", {{0, 0}, {30, 0}, {40, 30}, {0, 35}}),  // no vertical mirror axis
+              polygon("narrow", {{0, 0}, {8, 0}, {6, 30}, {2, 30}}),     // symmetric, 8 cm wide
+              front()};
+  HalvesOptions o;
+  o.keep_whole = {false, false, true};
+  const HalvedPattern h = split_halves(p, o);
+  EXPECT_EQ(h.split_count, 0);
+  ASSERT_EQ(h.pattern.panels.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FALSE(h.origin[i].is_half);
+    EXPECT_EQ(h.origin[i].whole, i);
+  }
+  EXPECT_EQ(split_halves(p).split_count, 1);  // the front, when not held back
+}
+
+TEST(MirrorAsymmetry, IsZeroForAMirrorImageAndGrowsWithTheDefect) {
+  EXPECT_LT(mirror_asymmetry_cm(front(), 0.0), 1e-3);
+  EXPECT_GT(mirror_asymmetry_cm(front(), 2.0), 1.0);  // the wrong axis
+  const Panel bent = polygon("bent", {{-20, 0}, {20, 0}, {20, 40}, {-20, 44}});
+  EXPECT_GT(mirror_asymmetry_cm(bent, 0.0), 0.3);
+}
+
+Seam seam(int pa, double sa, double la, int pb, double sb, double lb) {
+  Seam s;
+  s.panel_a = pa;
+  s.panel_b = pb;
+  s.a = {sa, la};
+  s.b = {sb, lb};
+  return s;
+}
+
+TEST(SeamsOnWholes, MapsPositionsDropsTheFoldAndJoinsHalvesIntoSelfStitches) {
+  Pattern p;
+  p.panels = {front(), rect("band", 30, 0, 40, 6)};
+  const HalvedPattern h = split_halves(p);
+  ASSERT_EQ(h.split_count, 1);
+  const double l1 = h.origin[0].length_cm, l2 = h.origin[1].length_cm;
+  const double perimeter = Boundary(p.panels[0]).length();
+  const std::vector<Seam> in = {
+      seam(0, 5.0, 10.0, 2, 0.0, 10.0),               // half 1 to the band
+      seam(0, l1 + 1.0, 40.0, 1, l2 + 2.0, 40.0),     // along the cut on both halves: the fold
+      seam(0, l1 - 12.0, 12.0, 1, 0.0, 12.0),         // half 1 to half 2: a self-stitch
+      seam(1, l2 - 10.5, 11.0, 2, 20.0, 11.0),        // 0.5 cm onto the cut: trimmed
+  };
+  const std::vector<Seam> out = seams_on_wholes(h, p, in);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].panel_a, 0);
+  EXPECT_EQ(out[0].panel_b, 1);
+  EXPECT_NEAR(out[0].a.start_cm, h.origin[0].from_cm + 5.0, 1e-9);
+  EXPECT_NEAR(out[0].a.length_cm, 10.0, 1e-9);
+  EXPECT_NEAR(out[0].b.start_cm, 0.0, 1e-9);  // a whole panel's side is left as it is
+  EXPECT_EQ(out[1].panel_a, 0);
+  EXPECT_EQ(out[1].panel_b, 0);
+  EXPECT_EQ(out[1].type, SeamType::kSelf);
+  EXPECT_NEAR(out[1].a.start_cm, h.origin[0].from_cm + l1 - 12.0, 1e-9);
+  EXPECT_NEAR(out[1].b.start_cm, std::fmod(h.origin[1].from_cm, perimeter), 1e-9);
+  EXPECT_NEAR(out[2].a.start_cm, std::fmod(h.origin[1].from_cm + l2 - 10.5, perimeter), 1e-9);
+  EXPECT_NEAR(out[2].a.length_cm, 10.5, 1e-9);
+}
+
+TEST(Rotated, TurnsGeometryAndMarksAndKeepsLengths) {
+  Pattern p;
+  p.panels = {front()};
+  p.panels[0].marks.grain_line = {Vec2(0, 5), Vec2(10, 5)};
+  p.panels[0].marks.notches = {Vec2(20, 10)};
+  const Pattern r = rotated(p, 90.0);
+  const Panel& q = r.panels[0];
+  EXPECT_LT((q.vertices[1] - Vec2(0, 20)).norm(), 1e-12);  // (20, 0) → (0, 20)
+  EXPECT_LT((q.edges[1].curve.start() - Vec2(0, 20)).norm(), 1e-12);
+  EXPECT_LT((q.marks.grain_line[1] - Vec2(-5, 10)).norm(), 1e-12);
+  EXPECT_LT((q.marks.notches[0] - Vec2(-10, 20)).norm(), 1e-12);
+  EXPECT_NEAR(q.perimeter(), p.panels[0].perimeter(), 1e-9);
+  EXPECT_NEAR(q.signed_area(), p.panels[0].signed_area(), 1e-9);
+  for (size_t k = 0; k < q.edges.size(); ++k)
+    EXPECT_NEAR(q.edges[k].curve.length(), p.panels[0].edges[k].curve.length(), 1e-9);
+  EXPECT_NO_THROW(validate_panel(q));
+}
+
+}  // namespace
+}  // namespace seamnet
