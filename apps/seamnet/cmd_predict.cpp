@@ -48,7 +48,7 @@ struct Args {
   int threads = 2;
   double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
   int max_partners = PredictorOptions().max_partners;
-  bool no_twins = false;
+  bool no_twins = false, no_halves = false;
   std::string orientation = "grain";
   LoadOptions load;
 };
@@ -88,9 +88,10 @@ void predict_one(const Predictor& predictor, const Args& a, const std::string& i
     std::cerr << in << ": " << pattern.panels.size() << " panels, " << p.candidate_pairs.size()
               << " candidate pairs, " << p.seams.size() << " seams";
     if (p.turn_deg != 0 || p.halved_pieces > 0) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, " (seen turned by %.1f° to stand on its grain lines, %d symmetric piece%s as halves)",
-                    p.turn_deg, p.halved_pieces, p.halved_pieces == 1 ? "" : "s");
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    " (seen turned by %.1f° to stand on its grain lines, %d symmetric piece%s as halves, %d as sleeves)",
+                    p.turn_deg, p.halved_pieces, p.halved_pieces == 1 ? "" : "s", p.halved_sleeves);
       std::cerr << buf;
     }
     std::cerr << " → " << json_out << "\n";
@@ -115,6 +116,8 @@ void register_predict(CLI::App& app) {
                   "as-read: never turn")
       ->check(CLI::IsMember({"grain", "as-read"}))
       ->capture_default_str();
+  cmd->add_flag("--no-halves", a->no_halves,
+                "CAD input: show the networks symmetric pieces whole instead of as two halves (ablation)");
   cmd->add_option("--max-partners", a->max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
   cmd->add_option("--resample-cm", a->resample_cm, "resample boundaries into straight pieces of this length first");
   cmd->add_option("-j,--threads", a->threads, "worker threads")->check(CLI::Range(1, 64))->capture_default_str();
@@ -158,6 +161,7 @@ void register_predict(CLI::App& app) {
     po.max_partners = a->max_partners;
     po.resolve_twins = !a->no_twins;
     po.orientation = a->orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
+    po.split_halves = !a->no_halves;
     po.resample_cm = a->resample_cm;
     if (fs::exists(fs::path(dir) / "matcher.json")) po.matcher_model = (fs::path(dir) / "matcher.json").string();
     const int workers = batch ? std::min<int>(a->threads, static_cast<int>(files.size())) : 1;

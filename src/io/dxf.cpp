@@ -1167,7 +1167,15 @@ Pattern parse_dxf(const std::string& text, const std::string& source, const DxfR
     }
     if (!options.expand_quantity) q = {1, 0};
     auto [lo, hi] = panel.bbox();
-    const double axis2 = lo.x() + hi.x();  // mirror x ↦ (lo + hi) − x keeps the copy in place
+    // The mirror axis runs along the grain (through the bounding-box centre), so the copy keeps
+    // the grain and the piece's top where they were: x ↦ (lo + hi) − x, or y ↦ … when the grain
+    // line lies closer to x than to y.
+    bool flip_y = false;
+    if (panel.marks.grain_line.size() >= 2) {
+      const Vec2 d = panel.marks.grain_line.back() - panel.marks.grain_line.front();
+      flip_y = std::abs(d.x()) > std::abs(d.y());
+    }
+    const double axis2 = flip_y ? lo.y() + hi.y() : lo.x() + hi.x();
     for (int c = 0; c < q.drawn + q.mirrored; ++c) {
       const bool mirrored = c >= q.drawn;
       const int nth = mirrored ? c - q.drawn + 1 : c + 1;
@@ -1175,9 +1183,12 @@ Pattern parse_dxf(const std::string& text, const std::string& source, const DxfR
       Panel copy = panel;
       copy.name = unique_name(name, used_names);
       if (mirrored) {
-        auto mx = [&](Vec2 p) { return Vec2(axis2 - p.x(), p.y()); };
+        auto mx = [&](Vec2 p) { return flip_y ? Vec2(p.x(), axis2 - p.y()) : Vec2(axis2 - p.x(), p.y()); };
         for (Vec2& v : copy.vertices) v = mx(v);
-        for (Edge& e : copy.edges) e.curve = e.curve.transformed(1.0, 0.0, Vec2(axis2, 0), /*mirror_x=*/true);
+        // y ↦ −y is x ↦ −x followed by a half turn.
+        for (Edge& e : copy.edges)
+          e.curve = flip_y ? e.curve.transformed(1.0, kPi, Vec2(0, axis2), /*mirror_x=*/true)
+                           : e.curve.transformed(1.0, 0.0, Vec2(axis2, 0), /*mirror_x=*/true);
         for (Vec2& p : copy.marks.notches) p = mx(p);
         for (Vec2& p : copy.marks.drill_holes) p = mx(p);
         for (auto& l : copy.marks.internal_lines)

@@ -82,6 +82,27 @@ Panel half_panel(const Panel& whole, const Crossing& from, const Crossing& to, c
   return half;
 }
 
+// Width of the outline at height y (extent of its crossings with the horizontal line).
+double width_at(const std::vector<Vec2>& outline, double y) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (size_t i = 0; i < outline.size(); ++i) {
+    const Vec2& a = outline[i];
+    const Vec2& b = outline[(i + 1) % outline.size()];
+    if ((a.y() - y) * (b.y() - y) > 0 || a.y() == b.y()) continue;
+    const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  return hi >= lo ? hi - lo : 0.0;
+}
+
+// Lays a half as GarmentCode draws a sleeve half (HalvesOptions::sleeves): (x, y) ↦ (y, −x) for
+// the right half, (x, y) ↦ (y, x) for the left one.
+void lay_as_sleeve(Panel& half, bool right) {
+  for (Edge& e : half.edges) e.curve = e.curve.transformed(1.0, -0.5 * M_PI, Vec2::Zero(), /*mirror_x=*/!right);
+  for (size_t i = 0; i < half.edges.size(); ++i) half.vertices[static_cast<size_t>(half.edges[i].v0)] = half.edges[i].curve.start();
+}
+
 }  // namespace
 
 double mirror_asymmetry_cm(const Panel& panel, double axis_x) {
@@ -107,7 +128,7 @@ HalvedPattern split_halves(const Pattern& pattern, const HalvesOptions& options)
     const Panel& panel = pattern.panels[w];
     auto keep_whole = [&]() {
       out.pattern.panels.push_back(panel);
-      out.origin.push_back({static_cast<int>(w), false, 0, 0});
+      out.origin.push_back({static_cast<int>(w), false, 0, 0, false});
     };
     const auto [lo, hi] = panel.bbox();
     const double width = hi.x() - lo.x(), height = hi.y() - lo.y();
@@ -125,16 +146,26 @@ HalvedPattern split_halves(const Pattern& pattern, const HalvesOptions& options)
     }
     const Boundary b(panel);
     const double s0 = b.position(x[0].edge, x[0].t), s1 = b.position(x[1].edge, x[1].t);
+    const double top_crossing = std::max(panel.edges[x[0].edge].curve.point(x[0].t).y(),
+                                         panel.edges[x[1].edge].curve.point(x[1].t).y());
+    const bool sleeve = options.sleeves && top_crossing >= hi.y() - options.cap_top_cm &&
+                        width_at(b.polyline(0.02), hi.y() - 0.1 * height) < options.cap_width * width;
     try {
       Panel h1 = half_panel(panel, x[0], x[1], panel.name + "#1");
       Panel h2 = half_panel(panel, x[1], x[0], panel.name + "#2");
+      if (sleeve) {
+        const bool h1_right = h1.bbox().first.x() >= axis - 1e-9;
+        lay_as_sleeve(h1, h1_right);
+        lay_as_sleeve(h2, !h1_right);
+      }
       validate_panel(h1);
       validate_panel(h2);
       out.pattern.panels.push_back(std::move(h1));
-      out.origin.push_back({static_cast<int>(w), true, s0, s1 - s0});
+      out.origin.push_back({static_cast<int>(w), true, s0, s1 - s0, sleeve});
       out.pattern.panels.push_back(std::move(h2));
-      out.origin.push_back({static_cast<int>(w), true, s1, b.length() - (s1 - s0)});
+      out.origin.push_back({static_cast<int>(w), true, s1, b.length() - (s1 - s0), sleeve});
       ++out.split_count;
+      if (sleeve) ++out.sleeve_count;
     } catch (const Error&) {
       keep_whole();
     }

@@ -388,6 +388,7 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
   out.connectivity_threshold = h.connectivity_threshold;
   out.turn_deg = turn_deg;
   out.halved_pieces = halved.split_count;
+  out.halved_sleeves = halved.sleeve_count;
   out.labels.assign(n, kUnknownLabel);
   out.label_confidence.assign(n, -1.0);
   out.connectivity.assign(n, std::vector<double>(n, 0.0));

@@ -139,6 +139,28 @@ TEST(DxfRead, QuantityTwoGivesAMirroredPair) {
   EXPECT_EQ(names(read_dxf(kData + "graded_metric.dxf", o)), (std::vector<std::string>{"FRONT", "SLEEVE"}));
 }
 
+TEST(DxfRead, MirroredCopyKeepsItsGrainAndItsTop) {
+  // A trapezoid lying on its side (top toward +x, grain line along x), cut twice: the copy is
+  // reflected across the grain (y ↦ 10 − y over the 0..100 mm box), so its top stays toward +x.
+  const std::string body = text("Piece Name: P") + text("Quantity: 2") +
+                           poly({{"0", "0"}, {"100", "30"}, {"100", "70"}, {"0", "100"}}) +
+                           poly({{"10", "50"}, {"90", "50"}}, "7", false);
+  const Pattern p = parse_dxf(doc(block("P", body)), "t.dxf");
+  const Panel &a = panel(p, "P"), &b = panel(p, "P_mirror");
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (size_t i = 0; i < a.vertices.size(); ++i) {
+    EXPECT_NEAR(b.vertices[i].x(), a.vertices[i].x(), 1e-12);
+    EXPECT_NEAR(b.vertices[i].y(), 10.0 - a.vertices[i].y(), 1e-12);
+  }
+  for (size_t k = 0; k < b.edges.size(); ++k) {
+    EXPECT_NEAR((b.edges[k].curve.start() - b.vertices[b.edges[k].v0]).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((b.edges[k].curve.end() - b.vertices[b.edges[k].v1]).norm(), 0.0, 1e-12);
+  }
+  EXPECT_NEAR(b.signed_area(), -a.signed_area(), 1e-9);
+  ASSERT_EQ(b.marks.grain_line.size(), 2u);
+  EXPECT_NEAR(b.marks.grain_line[0].y(), 5.0, 1e-12);
+}
+
 TEST(DxfRead, OtherSizeOnRequestWithQuantityFromTheSampleBlock) {
   DxfReadOptions o;
   o.size = "s";  // sizes match without regard to case

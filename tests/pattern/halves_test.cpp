@@ -61,6 +61,40 @@ TEST(SplitHalves, CutsASymmetricPieceIntoTwoHalvesThatTraceItsOutline) {
   EXPECT_NEAR(h.origin[0].from_cm, 20.0, 1e-9);
 }
 
+TEST(SplitHalves, LaysSleeveHalvesAsGarmentCodeDoes) {
+  // A one-piece sleeve standing on its cuff, its cap's top (a vertex on the axis) the highest point.
+  Pattern p;
+  p.panels = {polygon("sleeve", {{-12, 0}, {12, 0}, {18, 40}, {8, 52}, {0, 56}, {-8, 52}, {-18, 40}})};
+  const HalvedPattern h = split_halves(p);
+  ASSERT_EQ(h.split_count, 1);
+  EXPECT_EQ(h.sleeve_count, 1);
+  const Boundary whole(p.panels[0]);
+  for (int k = 0; k < 2; ++k) {
+    const Panel& half = h.pattern.panels[k];
+    EXPECT_TRUE(h.origin[k].sleeve);
+    EXPECT_NO_THROW(validate_panel(half));
+    // The cut (the last edge, 56 cm: the top of the arm) lies on top, the cap toward +x.
+    const auto [lo, hi] = half.bbox();
+    const Curve& cut = half.edges.back().curve;
+    EXPECT_NEAR(cut.length(), 56.0, 1e-6);
+    EXPECT_NEAR(cut.start().y(), hi.y(), 1e-9);
+    EXPECT_NEAR(cut.end().y(), hi.y(), 1e-9);
+    EXPECT_NEAR(std::max(cut.start().x(), cut.end().x()), hi.x(), 1e-9);
+    // Congruent to its part of the whole: distances between positions agree.
+    const Boundary hb(half);
+    const HalfOrigin& o = h.origin[k];
+    for (double u : {0.2, 0.5, 0.8}) {
+      const double s = u * o.length_cm;
+      EXPECT_NEAR((hb.point_at(s) - hb.point_at(0)).norm(), (whole.point_at(o.from_cm + s) - whole.point_at(o.from_cm)).norm(),
+                  1e-7);
+    }
+  }
+  HalvesOptions upright;
+  upright.sleeves = false;
+  EXPECT_EQ(split_halves(p, upright).sleeve_count, 0);
+  EXPECT_EQ(split_halves(Pattern{"", {front()}}).sleeve_count, 0);  // a neckline is no cap
+}
+
 TEST(SplitHalves, LeavesAsymmetricNarrowAndChosenPiecesWhole) {
   Pattern p;
   p.panels = {polygon("skewed", {{0, 0}, {30, 0}, {40, 30}, {0, 35}}),  // no vertical mirror axis

@@ -24,8 +24,10 @@
 ///  - Quantity: AAMA `Quantity: n` gives ceil(n/2) pieces as drawn and floor(n/2) mirrored ones
 ///    (a pair for n = 2, the usual left/right); ASTM `Quantity: a,b` gives a as drawn, b mirrored.
 ///    Names: `<piece>`, `<piece>_mirror`, then `<piece>_2`, `<piece>_mirror_2` … A mirrored copy is
-///    reflected about the vertical axis through its bounding-box centre, keeping the vertex order
-///    (so it runs the other way round, as GarmentCode's mirrored panels do). Quantity 0 (seen in
+///    reflected about the axis through its bounding-box centre that runs along its grain line
+///    (vertical, or horizontal when the grain line lies closer to x; vertical without one), so it
+///    keeps its grain and its top where they were; the vertex order is kept (so it runs the other
+///    way round, as GarmentCode's mirrored panels do). Quantity 0 (seen in
 ///    real exports) is read as 1, with a warning.
 ///  - Mirror line (layer 6): the block holds half of a piece cut on the fold. The half is unfolded
 ///    about the line into the whole piece (`DxfReadOptions::unfold_mirror_lines`); marks off the

@@ -5,7 +5,8 @@
 /// whole, mirror-symmetric outline. GarmentCode — all our training data — draws every such piece as
 /// two halves sewn along the centre line, and the networks have never seen the whole outline (on
 /// the DXF exports a whole front is read as a skirt, docs/RESULTS.md "CAD pieces"). split_halves
-/// cuts each symmetric piece along its vertical axis of symmetry into a left and a right half;
+/// cuts each symmetric piece along its vertical axis of symmetry into a left and a right half
+/// (the pattern must stand upright: grain vertical, top up);
 /// seams_on_wholes maps the seams found on the halves back to the whole pieces: positions on a
 /// half's outline are positions on the whole's (same direction, shifted), the cut itself is the
 /// fold and carries no seam, and a seam between the two halves of one piece becomes a self-stitch
@@ -30,6 +31,14 @@ struct HalvesOptions {
   double min_width_cm = 10.0;
   /// Per input panel (or empty): true keeps that piece whole whatever its shape.
   std::vector<bool> keep_whole;
+  /// A one-piece sleeve (its top is a cap: the axis crosses the outline at the piece's highest
+  /// point, within `cap_top_cm`, and 10 % of the height below it the piece is narrower than
+  /// `cap_width` of its width) is halved as GarmentCode draws sleeves: both halves lying with the
+  /// arm along x, the cap toward +x and the cut (the top of the arm) on top — the right half turned
+  /// a quarter clockwise, the left half mirrored onto it. false: sleeves are halved upright too.
+  bool sleeves = true;
+  double cap_top_cm = 0.5;
+  double cap_width = 0.6;
 };
 
 /// Where a panel of the split pattern comes from.
@@ -40,12 +49,14 @@ struct HalfOrigin {
   /// [from_cm, from_cm + length_cm) (wrapping); the rest of its outline is the cut (the fold).
   double from_cm = 0;
   double length_cm = 0;
+  bool sleeve = false;   ///< halved as a sleeve (HalvesOptions::sleeves)
 };
 
 struct HalvedPattern {
   Pattern pattern;                 ///< halves in place of the symmetric pieces, the rest unchanged
   std::vector<HalfOrigin> origin;  ///< per panel of `pattern`
   int split_count = 0;             ///< number of pieces cut in two
+  int sleeve_count = 0;            ///< of which halved as sleeves
 };
 
 /// Mean distance (cm) of the panel's outline, mirrored about x = axis_x, to the outline, over

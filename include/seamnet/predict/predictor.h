@@ -133,8 +133,8 @@ struct Prediction {
   double connectivity_threshold = 0.5;
   /// Counter-clockwise turn (degrees) applied to the pattern before the networks (Orientation).
   double turn_deg = 0;
-  /// Pieces the networks saw as two halves (PredictorOptions::split_halves).
-  int halved_pieces = 0;
+  /// Pieces the networks saw as two halves (PredictorOptions::split_halves), of which sleeves.
+  int halved_pieces = 0, halved_sleeves = 0;
   /// Wall time of the steps (s): inputs + stage 1, stage 2 (seam maps), reconstruction + writer check.
   double seconds_stage1 = 0, seconds_stage2 = 0, seconds_reconstruct = 0;
 };
