@@ -142,6 +142,8 @@ void register_eval(CLI::App& app) {
       ->capture_default_str();
   auto no_twins = std::make_shared<bool>(false);
   st->add_flag("--no-twins", *no_twins, "leave claims of twin partners to exclusive samples (ablation)");
+  auto mirror_average = std::make_shared<bool>(false);
+  st->add_flag("--mirror-average", *mirror_average, "average both networks' readings with those of the mirror image");
   auto oracle_graph = std::make_shared<bool>(false);
   auto oracle_labels = std::make_shared<bool>(false);
   st->add_flag("--oracle-graph", *oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
@@ -161,7 +163,7 @@ void register_eval(CLI::App& app) {
   st->add_option("--resample-cm", *resample, "resample the boundaries into straight pieces first (robustness)");
   st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min, inclusive, min_segment, matcher, geometric, max_partners,
                 oracle_graph, oracle_labels, pair_exponent, drop_gathering, min_conf, st,
-                map_threshold, no_twins]() {
+                map_threshold, no_twins, mirror_average]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
     std::string matcher_file = *matcher;
@@ -185,6 +187,7 @@ void register_eval(CLI::App& app) {
       po.reconstruct.threshold = *map_threshold;
       po.exclusive_samples = !*inclusive;
       po.resolve_twins = !*no_twins;
+      po.mirror_average = *mirror_average;
       po.reconstruct.min_segment_cm = *min_segment;
       po.matcher_model = matcher_file;
       nn::set_num_threads(1);  // one LibTorch thread per evaluation worker

@@ -55,6 +55,21 @@ Pattern rotated(const Pattern& pattern, double angle_deg) {
   return out;
 }
 
+Pattern mirrored(const Pattern& pattern) {
+  Pattern out = pattern;
+  auto mx = [](Vec2& v) { v.x() = -v.x(); };
+  for (Panel& p : out.panels) {
+    for (Vec2& v : p.vertices) mx(v);
+    for (Edge& e : p.edges) e.curve = e.curve.transformed(1.0, 0.0, Vec2::Zero(), /*mirror_x=*/true);
+    for (Vec2& v : p.marks.notches) mx(v);
+    for (Vec2& v : p.marks.drill_holes) mx(v);
+    for (auto& line : p.marks.internal_lines)
+      for (Vec2& v : line) mx(v);
+    for (Vec2& v : p.marks.grain_line) mx(v);
+  }
+  return out;
+}
+
 int Panel::split_edge(int k, double t) {
   SEAMNET_CHECK(k >= 0 && k < static_cast<int>(edges.size()), "split_edge: edge " << k << " out of range");
   SEAMNET_CHECK(t > 0 && t < 1, "split_edge: parameter " << t << " not inside (0, 1)");

@@ -95,6 +95,36 @@ BoundaryEvidence read_evidence(const raster::PanelRaster& r, const float* map) {
   return e;
 }
 
+// `e` with each probability averaged with `other`'s reading at the same stored-loop position
+// (linear between other's samples, around the loop of length `loop_cm`).
+void average_with(BoundaryEvidence& e, const BoundaryEvidence& other, double loop_cm) {
+  const size_t m = other.position_cm.size();
+  if (m == 0) return;
+  for (size_t k = 0; k < e.prob.size(); ++k) {
+    const double s = e.position_cm[k];
+    const size_t hi = static_cast<size_t>(std::upper_bound(other.position_cm.begin(), other.position_cm.end(), s) -
+                                          other.position_cm.begin());
+    const size_t i1 = hi % m, i0 = (hi + m - 1) % m;
+    double s0 = other.position_cm[i0], s1 = other.position_cm[i1];
+    if (hi == 0) s0 -= loop_cm;
+    if (hi == m) s1 += loop_cm;
+    const double w = s1 > s0 ? (s - s0) / (s1 - s0) : 0.0;
+    const double v = (1 - w) * other.prob[i0] + w * other.prob[i1];
+    e.prob[k] = static_cast<float>(0.5 * (e.prob[k] + v));
+  }
+}
+
+// Label probabilities with left and right exchanged (sleeves, pants): the reading of a mirror image.
+torch::Tensor swap_left_right(const torch::Tensor& probs) {
+  std::vector<int64_t> perm(static_cast<size_t>(probs.size(1)));
+  std::iota(perm.begin(), perm.end(), 0);
+  auto swap = [&](PanelLabel a, PanelLabel b) { std::swap(perm[static_cast<size_t>(a)], perm[static_cast<size_t>(b)]); };
+  swap(PanelLabel::kLeftSleeve, PanelLabel::kRightSleeve);
+  swap(PanelLabel::kLeftFrontPants, PanelLabel::kRightFrontPants);
+  swap(PanelLabel::kLeftBackPants, PanelLabel::kRightBackPants);
+  return probs.index_select(1, torch::tensor(perm, torch::kInt64));
+}
+
 // Mean probability over the samples at or above ½ (0 when there are none).
 double mean_on_probability(const std::vector<float>& prob) {
   double sum = 0;
@@ -442,10 +472,19 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
       same_raster(topology_input_, seam_input_) ? in1 : raster::build_garment_input(pattern, seam_input_);
   const int64_t n = in1.panel_count();
 
-  // Stage 1.
+  // Stage 1 (and on the mirror image, averaged, with mirror_average).
   const nn::TopologyOutput t = stage1(in1);
   torch::Tensor label_probs = torch::softmax(t.label_logits, 1);
-  const torch::Tensor conn = torch::sigmoid(t.conn_logits);
+  torch::Tensor conn = torch::sigmoid(t.conn_logits);
+  raster::GarmentInput in2m;
+  if (options_.mirror_average) {
+    const Pattern mirror = mirrored(pattern);
+    const raster::GarmentInput in1m = raster::build_garment_input(mirror, topology_input_);
+    in2m = same_raster(topology_input_, seam_input_) ? in1m : raster::build_garment_input(mirror, seam_input_);
+    const nn::TopologyOutput tm = stage1(in1m);
+    label_probs = 0.5 * (label_probs + swap_left_right(torch::softmax(tm.label_logits, 1)));
+    conn = 0.5 * (conn + torch::sigmoid(tm.conn_logits));
+  }
   out.connectivity.assign(static_cast<size_t>(n), std::vector<double>(static_cast<size_t>(n), 0.0));
   // Labels: interchangeable panels (identical inputs, e.g. the two cuffs) are decided together.
   const torch::Tensor lp = label_probs.contiguous();
@@ -514,6 +553,14 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
   const torch::Tensor maps = seam_->predict(images2, desc2, label_probs, boundary, pt).contiguous();
   const int64_t plane = maps.size(1) * maps.size(2);
   const float* mp = maps.data_ptr<float>();
+  torch::Tensor maps_m;
+  if (options_.mirror_average) {
+    auto [images2m, desc2m] = panel_tensors(in2m, raster::kStage2Channels.data(),
+                                            static_cast<int>(raster::kStage2Channels.size()), seam_input_.raster);
+    const torch::Tensor boundary_m = images2m.select(1, 1).contiguous();
+    maps_m = seam_->predict(images2m, desc2m, swap_left_right(label_probs), boundary_m, pt).contiguous();
+  }
+  const float* mpm = maps_m.defined() ? maps_m.data_ptr<float>() : nullptr;
   out.seconds_stage2 = since(t_stage2);
   const Clock::time_point t_rec = Clock::now();
 
@@ -526,11 +573,15 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     e.panel_b = b;
     e.pair_probability = a == b ? 1.0 : out.connectivity[a][b];
     e.a = read_evidence(in2.panels[a].raster, mp + k * plane);
+    if (mpm)
+      average_with(e.a, read_evidence(in2m.panels[a].raster, mpm + k * plane), boundaries[a].length());
     if (a == b && mean_on_probability(e.a.prob) < options_.self_pair_min_confidence) continue;
     if (a != b) {
       const size_t rev = static_cast<size_t>(
           std::find(ordered.begin(), ordered.end(), std::make_pair(b, a)) - ordered.begin());
       e.b = read_evidence(in2.panels[b].raster, mp + rev * plane);
+      if (mpm)
+        average_with(e.b, read_evidence(in2m.panels[b].raster, mpm + rev * plane), boundaries[b].length());
     }
     evidence.push_back(std::move(e));
   }

@@ -175,5 +175,24 @@ TEST(Rotated, TurnsGeometryAndMarksAndKeepsLengths) {
   EXPECT_NO_THROW(validate_panel(q));
 }
 
+TEST(Mirrored, ReflectsAcrossYAndKeepsVertexOrderAndLengths) {
+  Pattern p;
+  p.panels = {front(), testing_patterns::curved_panel("curved")};
+  p.panels[1].marks.grain_line = {Vec2(1, 2), Vec2(3, 9)};
+  const Pattern m = mirrored(p);
+  for (size_t i = 0; i < p.panels.size(); ++i) {
+    const Panel &a = p.panels[i], &b = m.panels[i];
+    ASSERT_EQ(a.vertices.size(), b.vertices.size());
+    for (size_t k = 0; k < a.vertices.size(); ++k) EXPECT_LT((b.vertices[k] - Vec2(-a.vertices[k].x(), a.vertices[k].y())).norm(), 1e-12);
+    for (size_t k = 0; k < a.edges.size(); ++k) {
+      EXPECT_NEAR(b.edges[k].curve.length(), a.edges[k].curve.length(), 1e-9);
+      EXPECT_LT((b.edges[k].curve.point(0.3) - Vec2(-a.edges[k].curve.point(0.3).x(), a.edges[k].curve.point(0.3).y())).norm(), 1e-9);
+    }
+    EXPECT_NEAR(b.signed_area(), -a.signed_area(), 1e-9);
+    EXPECT_NO_THROW(validate_panel(b));
+  }
+  EXPECT_LT((m.panels[1].marks.grain_line[1] - Vec2(-3, 9)).norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace seamnet

@@ -109,6 +109,25 @@ TEST_F(PredictorTest, CadPiecesAreSeenUprightAndAsHalvesButReportedWhole) {
   EXPECT_EQ(as_read.halved_pieces, 0);
 }
 
+// Mirror averaging: a mirror-symmetric garment reads the same either way, so averaging changes
+// nothing but left/right, and the pipeline still gives a writable result.
+TEST_F(PredictorTest, MirrorAveragingRunsAndKeepsTheResultWritable) {
+  const std::string dir = make_models("mirror", 0.0);
+  PredictorOptions o;
+  o.topology_model = dir + "/topology.pt";
+  o.seam_model = dir + "/seam.pt";
+  o.mirror_average = true;
+  const Predictor predictor(o);
+  const Pattern p = read_garmentcode(std::string(SEAMNET_TEST_DATA) + "/raster/skirt_dart.json");
+  const Prediction pred = predictor.predict(p);
+  ASSERT_EQ(pred.labels.size(), p.panels.size());
+  for (size_t i = 0; i < p.panels.size(); ++i) {
+    EXPECT_TRUE(pred.label_confidence[i] > 0 && pred.label_confidence[i] <= 1);
+    for (size_t j = 0; j < p.panels.size(); ++j) EXPECT_NEAR(pred.connectivity[i][j], pred.connectivity[j][i], 1e-5);
+  }
+  EXPECT_NO_THROW(apply_seams(p, pred.seams));
+}
+
 TEST(GrainTurn, StandsTheDominantGrainUpright) {
   Pattern p;
   p.panels = {testing_patterns::square("a", 10), testing_patterns::square("b", 10)};

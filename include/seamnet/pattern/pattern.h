@@ -90,6 +90,9 @@ struct Pattern {
 /// local origin: vertices, curves and marks. Loop order, lengths and arc-length positions are
 /// unchanged, so seams found on the turned copy apply to the original as they are.
 Pattern rotated(const Pattern& pattern, double angle_deg);
+/// The same pattern reflected x ↦ −x in each panel's frame (vertex order kept, so every loop runs
+/// the other way round; lengths and arc-length positions unchanged).
+Pattern mirrored(const Pattern& pattern);
 
 /// Throws seamnet::Error when the panel is not one closed loop or has degenerate geometry.
 void validate_panel(const Panel& panel);

@@ -73,6 +73,12 @@ struct PredictorOptions {
   /// skirt panels is left whole (GarmentCode draws skirt panels whole).
   bool split_halves = true;
   HalvesOptions halves;
+  /// Test-time mirroring: both networks also see the pattern reflected (x ↦ −x, left and right
+  /// labels swapped) and the two readings are averaged (label and connection probabilities; seam
+  /// maps at each boundary sample).
+  /// Off: on gcd val point F1 +0.002 but seam F1 −0.006 at twice the cost; averaging stage 1 alone
+  /// was worse (docs/RESULTS.md "Session 8: mirror averaging").
+  bool mirror_average = false;
   std::string topology_model = "models/topology.pt";
   std::string seam_model = "models/seam.pt";
   /// Connectivity threshold of the candidate graph. Lower than the topology model's own best-E-F1
