@@ -48,7 +48,7 @@ struct Args {
   int threads = 2;
   double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
   int max_partners = PredictorOptions().max_partners;
-  bool no_twins = false, no_halves = false;
+  bool no_twins = false, no_halves = false, no_neckline = false;
   std::string orientation = "grain";
   LoadOptions load;
 };
@@ -118,6 +118,8 @@ void register_predict(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-halves", a->no_halves,
                 "CAD input: show the networks symmetric pieces whole instead of as two halves (ablation)");
+  cmd->add_flag("--no-neckline-rule", a->no_neckline,
+                "CAD input: leave front and back bodices to stage 1 instead of the deeper neckline (ablation)");
   cmd->add_option("--max-partners", a->max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
   cmd->add_option("--resample-cm", a->resample_cm, "resample boundaries into straight pieces of this length first");
   cmd->add_option("-j,--threads", a->threads, "worker threads")->check(CLI::Range(1, 64))->capture_default_str();
@@ -162,6 +164,7 @@ void register_predict(CLI::App& app) {
     po.resolve_twins = !a->no_twins;
     po.orientation = a->orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
     po.split_halves = !a->no_halves;
+    po.front_by_neckline = !a->no_neckline;
     po.resample_cm = a->resample_cm;
     if (fs::exists(fs::path(dir) / "matcher.json")) po.matcher_model = (fs::path(dir) / "matcher.json").string();
     const int workers = batch ? std::min<int>(a->threads, static_cast<int>(files.size())) : 1;

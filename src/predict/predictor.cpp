@@ -384,6 +384,37 @@ Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) c
   return predict_as_given(input, oracle);
 }
 
+std::vector<int> bodices_by_neckline(const Pattern& upright, const HalvedPattern& halved,
+                                     const std::vector<int>& half_labels, double min_difference_cm) {
+  const size_t n = upright.panels.size();
+  const int front = static_cast<int>(PanelLabel::kFrontBodice), back = static_cast<int>(PanelLabel::kBackBodice);
+  std::vector<std::vector<size_t>> halves_of(n);
+  for (size_t i = 0; i < halved.origin.size(); ++i)
+    if (halved.origin[i].is_half && !halved.origin[i].sleeve) halves_of[static_cast<size_t>(halved.origin[i].whole)].push_back(i);
+  std::vector<std::pair<size_t, double>> torso;  // (piece, neckline depth)
+  for (size_t w = 0; w < n; ++w) {
+    if (halves_of[w].size() != 2) continue;
+    bool bodice = true;
+    for (size_t i : halves_of[w]) bodice = bodice && i < half_labels.size() && (half_labels[i] == front || half_labels[i] == back);
+    if (!bodice) continue;
+    // The halves start at the axis crossings; the upper one is the neckline's lowest point.
+    const Boundary b(upright.panels[w]);
+    const double crossing = std::max(b.point_at(halved.origin[halves_of[w][0]].from_cm).y(),
+                                     b.point_at(halved.origin[halves_of[w][1]].from_cm).y());
+    torso.emplace_back(w, upright.panels[w].bbox().second.y() - crossing);
+  }
+  std::vector<int> out(n, kUnknownLabel);
+  if (torso.size() < 2) return out;
+  double lo = torso[0].second, hi = lo;
+  for (const auto& [w, d] : torso) {
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  }
+  if (hi - lo < min_difference_cm) return out;
+  for (const auto& [w, d] : torso) out[w] = d > 0.5 * (lo + hi) ? front : back;
+  return out;
+}
+
 Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) const {
   const Pattern turned = rotated(input, turn_deg);
   HalvedPattern halved;
@@ -410,10 +441,31 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
     out.turn_deg = turn_deg;
     return out;
   }
-  const Prediction h = predict_as_given(halved.pattern, nullptr);
+  // Fronts and backs by their necklines.
+  const size_t n = input.panels.size();
+  OracleHints hints;
+  std::vector<int> forced(n, kUnknownLabel);
+  std::vector<double> forced_confidence(n, 0.0);
+  if (options_.front_by_neckline) {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor probs =
+        torch::softmax(stage1(raster::build_garment_input(halved.pattern, topology_input_)).label_logits, 1);
+    const torch::Tensor top = std::get<1>(probs.max(1)).contiguous();
+    const std::vector<int> half_labels(top.data_ptr<int64_t>(), top.data_ptr<int64_t>() + top.numel());
+    forced = bodices_by_neckline(turned, halved, half_labels);
+    const int front = static_cast<int>(PanelLabel::kFrontBodice), back = static_cast<int>(PanelLabel::kBackBodice);
+    for (size_t i = 0; i < halved.origin.size(); ++i) {
+      const size_t w = static_cast<size_t>(halved.origin[i].whole);
+      if (forced[w] == kUnknownLabel) continue;
+      if (hints.labels.empty()) hints.labels.assign(halved.origin.size(), -1);
+      hints.labels[i] = forced[w];
+      const auto row = probs[static_cast<int64_t>(i)];
+      forced_confidence[w] = std::max(forced_confidence[w], (row[front] + row[back]).item<double>());
+    }
+  }
+  const Prediction h = predict_as_given(halved.pattern, hints.labels.empty() ? nullptr : &hints);
   // Back on the input's panels: a piece takes the label of its surer half, a pair the highest
   // probability of its halves' pairs.
-  const size_t n = input.panels.size();
   Prediction out;
   out.connectivity_threshold = h.connectivity_threshold;
   out.turn_deg = turn_deg;
@@ -433,6 +485,11 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
       if (v != w) out.connectivity[w][v] = std::max(out.connectivity[w][v], h.connectivity[i][j]);
     }
   }
+  for (size_t w = 0; w < n; ++w)
+    if (forced[w] != kUnknownLabel) {
+      out.labels[w] = forced[w];
+      out.label_confidence[w] = forced_confidence[w];
+    }
   for (const auto& [a, b] : h.candidate_pairs) {
     const std::pair<int, int> p(halved.origin[static_cast<size_t>(a)].whole, halved.origin[static_cast<size_t>(b)].whole);
     if (std::find(out.candidate_pairs.begin(), out.candidate_pairs.end(), p) == out.candidate_pairs.end())

@@ -12,6 +12,7 @@
 #include "test_patterns.h"
 #include "seamnet/core/error.h"
 #include "seamnet/io/garmentcode.h"
+#include "seamnet/pattern/labels.h"
 #include "seamnet/raster/dataset.h"
 #include "seamnet/reconstruct/stitch_writer.h"
 
@@ -126,6 +127,32 @@ TEST_F(PredictorTest, MirrorAveragingRunsAndKeepsTheResultWritable) {
     for (size_t j = 0; j < p.panels.size(); ++j) EXPECT_NEAR(pred.connectivity[i][j], pred.connectivity[j][i], 1e-5);
   }
   EXPECT_NO_THROW(apply_seams(p, pred.seams));
+}
+
+// An upright bodice symmetric about x = 0 whose neckline dips `neck` cm below its shoulders.
+Panel bodice(const std::string& name, double neck) {
+  return testing_patterns::polygon(name, {{-25, 0}, {25, 0}, {25, 35}, {17, 45}, {15, 60}, {8, 65}, {0, 65 - neck},
+                                          {-8, 65}, {-15, 60}, {-17, 45}, {-25, 35}});
+}
+
+TEST(BodicesByNeckline, TheDeeperNecklineIsTheFront) {
+  Pattern p;
+  p.panels = {bodice("back", 2.0), bodice("front", 9.0), testing_patterns::rect("band", 40, 0, 40, 5)};
+  const HalvedPattern h = split_halves(p);
+  ASSERT_EQ(h.split_count, 2);
+  const int front = static_cast<int>(PanelLabel::kFrontBodice), back = static_cast<int>(PanelLabel::kBackBodice);
+  std::vector<int> labels(h.pattern.panels.size(), back);  // stage 1 calls every half a back
+  labels.back() = static_cast<int>(PanelLabel::kWaistband);
+  EXPECT_EQ(bodices_by_neckline(p, h, labels), (std::vector<int>{back, front, kUnknownLabel}));
+  labels[0] = labels[1] = front;  // the labels' side does not matter, only that both are bodices
+  EXPECT_EQ(bodices_by_neckline(p, h, labels), (std::vector<int>{back, front, kUnknownLabel}));
+  // Not applied: necklines within 1 cm, a half that is no bodice, a single bodice.
+  Pattern close = p;
+  close.panels[1] = bodice("front", 2.5);
+  EXPECT_EQ(bodices_by_neckline(close, split_halves(close), labels), std::vector<int>(3, kUnknownLabel));
+  std::vector<int> sleeve = labels;
+  sleeve[2] = static_cast<int>(PanelLabel::kLeftSleeve);
+  EXPECT_EQ(bodices_by_neckline(p, h, sleeve), std::vector<int>(3, kUnknownLabel));
 }
 
 TEST(GrainTurn, StandsTheDominantGrainUpright) {

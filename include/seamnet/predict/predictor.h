@@ -65,6 +65,14 @@ enum class Orientation {
 /// a grain line.
 double grain_turn(const Pattern& pattern);
 
+/// PredictorOptions::front_by_neckline: per piece of `upright` (the turned pattern that
+/// split_halves cut into `halved`), kFrontBodice or kBackBodice for pieces halved upright whose two
+/// halves stage 1 reads as bodices (`half_labels`: top label per panel of halved.pattern), when
+/// there are two or more and their neckline depths (top of the piece minus the upper axis crossing)
+/// span ≥ `min_difference_cm`: deeper than the middle of that span → front. kUnknownLabel elsewhere.
+std::vector<int> bodices_by_neckline(const Pattern& upright, const HalvedPattern& halved,
+                                     const std::vector<int>& half_labels, double min_difference_cm = 1.0);
+
 struct PredictorOptions {
   /// See Orientation; the turn applied is reported in Prediction::turn_deg.
   Orientation orientation = Orientation::kGrain;
@@ -73,6 +81,12 @@ struct PredictorOptions {
   /// skirt panels is left whole (GarmentCode draws skirt panels whole).
   bool split_halves = true;
   HalvesOptions halves;
+  /// With split_halves: when two or more halved pieces read as bodices and their necklines (the
+  /// depth of the upper axis crossing below the piece's top) differ by ≥ 1 cm, the deeper ones are
+  /// the fronts and the others the backs (the pattern-making rule; stage 1 swaps them on CAD
+  /// pieces, whose cut lines include seam allowance). Stage 2 is given these labels; their
+  /// confidence is stage 1's probability of a bodice, front or back.
+  bool front_by_neckline = true;
   /// Test-time mirroring: both networks also see the pattern reflected (x ↦ −x, left and right
   /// labels swapped) and the two readings are averaged (label and connection probabilities; seam
   /// maps at each boundary sample).
