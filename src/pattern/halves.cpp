@@ -107,8 +107,17 @@ void lay_as_sleeve(Panel& half, bool right) {
 
 double mirror_asymmetry_cm(const Panel& panel, double axis_x) {
   const Boundary b(panel);
-  const std::vector<Vec2> outline = b.polyline(0.02);
-  const int n = std::max(64, static_cast<int>(b.length() / 0.5));
+  std::vector<Vec2> outline = b.polyline(0.02);
+  // Dense exports (tens of thousands of points) are thinned: the measure is a mean, and the
+  // cost is samples × outline points.
+  constexpr size_t kMaxOutline = 4000;
+  if (outline.size() > kMaxOutline) {
+    std::vector<Vec2> thin;
+    const size_t step = (outline.size() + kMaxOutline - 1) / kMaxOutline;
+    for (size_t i = 0; i < outline.size(); i += step) thin.push_back(outline[i]);
+    outline = std::move(thin);
+  }
+  const int n = std::clamp(static_cast<int>(b.length() / 0.5), 64, 1000);
   double sum = 0;
   for (const Vec2& p : b.sample_uniform(n)) {
     const Vec2 m(2 * axis_x - p.x(), p.y());

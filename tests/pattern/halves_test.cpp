@@ -112,6 +112,21 @@ TEST(SplitHalves, LeavesAsymmetricNarrowAndChosenPiecesWhole) {
   EXPECT_EQ(split_halves(p).split_count, 1);  // the front, when not held back
 }
 
+TEST(SplitHalves, DenseOutlinesAreHalvedToo) {
+  // A 20,000-point ellipse (a dense CAD polyline): measured on a thinned outline.
+  std::vector<Vec2> pts;
+  for (int k = 0; k < 20000; ++k) {
+    const double a = 2 * M_PI * k / 20000;
+    pts.emplace_back(30 * std::cos(a), 45 * std::sin(a));
+  }
+  Pattern p;
+  p.panels = {polygon("dense", pts)};
+  EXPECT_LT(mirror_asymmetry_cm(p.panels[0], 0.0), 0.05);
+  const HalvedPattern h = split_halves(p);
+  ASSERT_EQ(h.split_count, 1);
+  EXPECT_NEAR(h.origin[0].length_cm + h.origin[1].length_cm, Boundary(p.panels[0]).length(), 1e-6);
+}
+
 TEST(MirrorAsymmetry, IsZeroForAMirrorImageAndGrowsWithTheDefect) {
   EXPECT_LT(mirror_asymmetry_cm(front(), 0.0), 1e-3);
   EXPECT_GT(mirror_asymmetry_cm(front(), 2.0), 1.0);  // the wrong axis

@@ -60,7 +60,7 @@ struct HalvedPattern {
 };
 
 /// Mean distance (cm) of the panel's outline, mirrored about x = axis_x, to the outline, over
-/// points every ~0.5 cm.
+/// points every ~0.5 cm (64 to 1,000 of them; outlines of more than 4,000 points are thinned).
 double mirror_asymmetry_cm(const Panel& panel, double axis_x);
 
 /// Cuts every symmetric piece (HalvesOptions) along x = its bounding-box centre. The halves are
