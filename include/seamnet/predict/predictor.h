@@ -210,7 +210,8 @@ class Predictor {
  public:
   /// Loads both models. Throws seamnet::Error naming the file when one is missing or invalid.
   explicit Predictor(const PredictorOptions& options);
-  /// Predicts the seams of `pattern` (its stitches, if any, are ignored).
+  /// Predicts the seams of `pattern` (its stitches, if any, are ignored). `oracle` applies to
+  /// patterns seen as read (GarmentCode); CAD input turned on its grain lines ignores it.
   Prediction predict(const Pattern& pattern, const OracleHints* oracle = nullptr) const;
   const PredictorOptions& options() const { return options_; }
   /// "topology.pt + seam.pt" for the output's provenance field.
