@@ -417,14 +417,18 @@ std::vector<int> bodices_by_neckline(const Pattern& upright, const HalvedPattern
 
 Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) const {
   const Pattern turned = rotated(input, turn_deg);
+  torch::NoGradGuard no_grad;
   HalvedPattern halved;
+  torch::Tensor half_probs;  // stage 1's label probabilities on halved.pattern
+  auto read_halves = [&]() {
+    half_probs = torch::softmax(stage1(raster::build_garment_input(halved.pattern, topology_input_)).label_logits, 1);
+  };
   if (options_.split_halves) {
     halved = split_halves(turned, options_.halves);
     if (halved.split_count > 0) {
       // Stage 1 on the halves: pieces it reads as skirt panels stay whole.
-      torch::NoGradGuard no_grad;
-      const nn::TopologyOutput t = stage1(raster::build_garment_input(halved.pattern, topology_input_));
-      const torch::Tensor top = std::get<1>(t.label_logits.max(1));
+      read_halves();
+      const torch::Tensor top = std::get<1>(half_probs.max(1));
       HalvesOptions again = options_.halves;
       again.keep_whole.assign(input.panels.size(), false);
       bool any = false;
@@ -433,7 +437,10 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
           again.keep_whole[static_cast<size_t>(halved.origin[i].whole)] = true;
           any = true;
         }
-      if (any) halved = split_halves(turned, again);
+      if (any) {
+        halved = split_halves(turned, again);
+        if (halved.split_count > 0) read_halves();
+      }
     }
   }
   if (halved.split_count == 0) {
@@ -447,9 +454,7 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
   std::vector<int> forced(n, kUnknownLabel);
   std::vector<double> forced_confidence(n, 0.0);
   if (options_.front_by_neckline) {
-    torch::NoGradGuard no_grad;
-    const torch::Tensor probs =
-        torch::softmax(stage1(raster::build_garment_input(halved.pattern, topology_input_)).label_logits, 1);
+    const torch::Tensor& probs = half_probs;
     const torch::Tensor top = std::get<1>(probs.max(1)).contiguous();
     const std::vector<int> half_labels(top.data_ptr<int64_t>(), top.data_ptr<int64_t>() + top.numel());
     forced = bodices_by_neckline(turned, halved, half_labels);
