@@ -308,12 +308,14 @@ std::vector<Vec2> Curve::flatten(double tol_cm) const {
   return out;
 }
 
+Vec2 transform_point(const Vec2& p, double scale, double angle_rad, const Vec2& offset, bool mirror_x) {
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  const double x = mirror_x ? -p.x() : p.x();
+  return Vec2(scale * (c * x - s * p.y()) + offset.x(), scale * (s * x + c * p.y()) + offset.y());
+}
+
 Curve Curve::transformed(double scale, double angle_rad, const Vec2& offset, bool mirror_x) const {
-  double c = std::cos(angle_rad), s = std::sin(angle_rad);
-  auto tf = [&](Vec2 p) {
-    if (mirror_x) p.x() = -p.x();
-    return Vec2(scale * (c * p.x() - s * p.y()) + offset.x(), scale * (s * p.x() + c * p.y()) + offset.y());
-  };
+  auto tf = [&](const Vec2& p) { return transform_point(p, scale, angle_rad, offset, mirror_x); };
   switch (kind_) {
     case CurveKind::kLine: return line(tf(p_[0]), tf(p_[3]));
     case CurveKind::kQuadratic: return quadratic(tf(p_[0]), tf(p_[1]), tf(p_[3]));

@@ -1183,17 +1183,11 @@ Pattern parse_dxf(const std::string& text, const std::string& source, const DxfR
       Panel copy = panel;
       copy.name = unique_name(name, used_names);
       if (mirrored) {
-        auto mx = [&](Vec2 p) { return flip_y ? Vec2(p.x(), axis2 - p.y()) : Vec2(axis2 - p.x(), p.y()); };
-        for (Vec2& v : copy.vertices) v = mx(v);
-        // y ↦ −y is x ↦ −x followed by a half turn.
-        for (Edge& e : copy.edges)
-          e.curve = flip_y ? e.curve.transformed(1.0, kPi, Vec2(0, axis2), /*mirror_x=*/true)
-                           : e.curve.transformed(1.0, 0.0, Vec2(axis2, 0), /*mirror_x=*/true);
-        for (Vec2& p : copy.marks.notches) p = mx(p);
-        for (Vec2& p : copy.marks.drill_holes) p = mx(p);
-        for (auto& l : copy.marks.internal_lines)
-          for (Vec2& p : l) p = mx(p);
-        for (Vec2& p : copy.marks.grain_line) p = mx(p);
+        // y ↦ axis − y is x ↦ −x followed by a half turn.
+        if (flip_y)
+          copy.transform(kPi, Vec2(0, axis2), /*mirror_x=*/true);
+        else
+          copy.transform(0.0, Vec2(axis2, 0), /*mirror_x=*/true);
       }
       out.panels.push_back(std::move(copy));
     }

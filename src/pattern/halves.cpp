@@ -98,10 +98,7 @@ double width_at(const std::vector<Vec2>& outline, double y) {
 
 // Lays a half as GarmentCode draws a sleeve half (HalvesOptions::sleeves): (x, y) ↦ (y, −x) for
 // the right half, (x, y) ↦ (y, x) for the left one.
-void lay_as_sleeve(Panel& half, bool right) {
-  for (Edge& e : half.edges) e.curve = e.curve.transformed(1.0, -0.5 * M_PI, Vec2::Zero(), /*mirror_x=*/!right);
-  for (size_t i = 0; i < half.edges.size(); ++i) half.vertices[static_cast<size_t>(half.edges[i].v0)] = half.edges[i].curve.start();
-}
+void lay_as_sleeve(Panel& half, bool right) { half.transform(-0.5 * M_PI, Vec2::Zero(), /*mirror_x=*/!right); }
 
 }  // namespace
 

@@ -39,34 +39,26 @@ Vec3 Panel::to_3d(const Vec2& p) const {
   return rx * ry * rz * Vec3(p.x(), p.y(), 0) + translation;
 }
 
+void Panel::transform(double angle_rad, const Vec2& offset, bool mirror_x) {
+  auto tf = [&](Vec2& v) { v = transform_point(v, 1.0, angle_rad, offset, mirror_x); };
+  for (Vec2& v : vertices) tf(v);
+  for (Edge& e : edges) e.curve = e.curve.transformed(1.0, angle_rad, offset, mirror_x);
+  for (Vec2& v : marks.notches) tf(v);
+  for (Vec2& v : marks.drill_holes) tf(v);
+  for (auto& line : marks.internal_lines)
+    for (Vec2& v : line) tf(v);
+  for (Vec2& v : marks.grain_line) tf(v);
+}
+
 Pattern rotated(const Pattern& pattern, double angle_deg) {
   Pattern out = pattern;
-  const double a = angle_deg * M_PI / 180.0;
-  const Eigen::Rotation2Dd r(a);
-  for (Panel& p : out.panels) {
-    for (Vec2& v : p.vertices) v = r * v;
-    for (Edge& e : p.edges) e.curve = e.curve.transformed(1.0, a, Vec2::Zero());
-    for (Vec2& v : p.marks.notches) v = r * v;
-    for (Vec2& v : p.marks.drill_holes) v = r * v;
-    for (auto& line : p.marks.internal_lines)
-      for (Vec2& v : line) v = r * v;
-    for (Vec2& v : p.marks.grain_line) v = r * v;
-  }
+  for (Panel& p : out.panels) p.transform(angle_deg * M_PI / 180.0);
   return out;
 }
 
 Pattern mirrored(const Pattern& pattern) {
   Pattern out = pattern;
-  auto mx = [](Vec2& v) { v.x() = -v.x(); };
-  for (Panel& p : out.panels) {
-    for (Vec2& v : p.vertices) mx(v);
-    for (Edge& e : p.edges) e.curve = e.curve.transformed(1.0, 0.0, Vec2::Zero(), /*mirror_x=*/true);
-    for (Vec2& v : p.marks.notches) mx(v);
-    for (Vec2& v : p.marks.drill_holes) mx(v);
-    for (auto& line : p.marks.internal_lines)
-      for (Vec2& v : line) mx(v);
-    for (Vec2& v : p.marks.grain_line) mx(v);
-  }
+  for (Panel& p : out.panels) p.transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
   return out;
 }
 

@@ -20,6 +20,9 @@ using Vec3 = Eigen::Vector3d;
 inline Vec2 perp(const Vec2& v) { return Vec2(-v.y(), v.x()); }
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+/// p ↦ s·R(θ)·M(p) + offset, M = (x ↦ −x) when `mirror_x`: the map Curve::transformed applies.
+Vec2 transform_point(const Vec2& p, double scale, double angle_rad, const Vec2& offset, bool mirror_x = false);
+
 enum class CurveKind { kLine, kQuadratic, kCubic, kArc };
 
 const char* curve_kind_name(CurveKind kind);

@@ -54,6 +54,10 @@ struct Panel {
   std::pair<Vec2, Vec2> bbox() const;
   /// 3D position of a panel-local point: R·[x, y, 0] + translation, R = Rx·Ry·Rz.
   Vec3 to_3d(const Vec2& p) const;
+  /// Applies p ↦ R(angle)·M(p) + offset (M = x ↦ −x when `mirror_x`; transform_point) to the
+  /// vertices, curves and marks. Vertex order, lengths and arc-length positions are unchanged; a
+  /// mirror reverses the loop's direction.
+  void transform(double angle_rad, const Vec2& offset = Vec2::Zero(), bool mirror_x = false);
   /// Splits edge k at curve parameter t (exactly) into two edges; the new vertex is appended to
   /// `vertices`. Edges after k shift by one. Returns the new vertex index.
   int split_edge(int k, double t);
