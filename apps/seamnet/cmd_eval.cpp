@@ -144,6 +144,14 @@ void register_eval(CLI::App& app) {
   st->add_flag("--no-twins", *no_twins, "leave claims of twin partners to exclusive samples (ablation)");
   auto mirror_average = std::make_shared<bool>(false);
   st->add_flag("--mirror-average", *mirror_average, "average both networks' readings with those of the mirror image");
+  auto consistent = std::make_shared<int>(PredictorOptions().consistent_rounds);
+  st->add_option("--consistent-rounds", *consistent, "exclusive samples keep a pair's two sides consistent, in up to N rounds (0: per panel)")->capture_default_str();
+  auto keep_fraction = std::make_shared<double>(PredictorOptions().consistent_keep_fraction);
+  st->add_option("--consistent-keep", *keep_fraction, "consistent exclusive samples: share of a side's claim a pair must keep")->capture_default_str();
+  auto no_ring = std::make_shared<bool>(false);
+  st->add_flag("--no-ring", *no_ring, "leave identical panels sewn among themselves to exclusive samples (ablation)");
+  auto ring_min = std::make_shared<int>(PredictorOptions().ring_min_members);
+  st->add_option("--ring-min", *ring_min, "rings of identical panels: at least this many")->capture_default_str();
   auto oracle_graph = std::make_shared<bool>(false);
   auto oracle_labels = std::make_shared<bool>(false);
   st->add_flag("--oracle-graph", *oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
@@ -163,7 +171,7 @@ void register_eval(CLI::App& app) {
   st->add_option("--resample-cm", *resample, "resample the boundaries into straight pieces first (robustness)");
   st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min, inclusive, min_segment, matcher, geometric, max_partners,
                 oracle_graph, oracle_labels, pair_exponent, drop_gathering, min_conf, st,
-                map_threshold, no_twins, mirror_average]() {
+                map_threshold, no_twins, mirror_average, consistent, keep_fraction, no_ring, ring_min]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
     std::string matcher_file = *matcher;
@@ -188,6 +196,10 @@ void register_eval(CLI::App& app) {
       po.exclusive_samples = !*inclusive;
       po.resolve_twins = !*no_twins;
       po.mirror_average = *mirror_average;
+      po.consistent_rounds = *consistent;
+      po.ring_interchangeable = !*no_ring;
+      po.ring_min_members = *ring_min;
+      po.consistent_keep_fraction = *keep_fraction;
       po.reconstruct.min_segment_cm = *min_segment;
       po.matcher_model = matcher_file;
       nn::set_num_threads(1);  // one LibTorch thread per evaluation worker

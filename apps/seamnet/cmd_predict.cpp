@@ -48,7 +48,7 @@ struct Args {
   int threads = 2;
   double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
   int max_partners = PredictorOptions().max_partners;
-  bool no_twins = false, no_halves = false, no_neckline = false;
+  bool no_twins = false, no_halves = false, no_neckline = false, no_ring = false;
   std::string orientation = "grain";
   LoadOptions load;
 };
@@ -116,6 +116,8 @@ void register_predict(CLI::App& app) {
                   "as-read: never turn")
       ->check(CLI::IsMember({"grain", "as-read"}))
       ->capture_default_str();
+  cmd->add_flag("--no-ring", a->no_ring,
+                "leave identical panels sewn among themselves (equal gores) unsewn instead of sewing them in a ring");
   cmd->add_flag("--no-halves", a->no_halves,
                 "CAD input: show the networks symmetric pieces whole instead of as two halves (ablation)");
   cmd->add_flag("--no-neckline-rule", a->no_neckline,
@@ -164,6 +166,7 @@ void register_predict(CLI::App& app) {
     po.resolve_twins = !a->no_twins;
     po.orientation = a->orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
     po.split_halves = !a->no_halves;
+    po.ring_interchangeable = !a->no_ring;
     po.front_by_neckline = !a->no_neckline;
     po.resample_cm = a->resample_cm;
     if (fs::exists(fs::path(dir) / "matcher.json")) po.matcher_model = (fs::path(dir) / "matcher.json").string();

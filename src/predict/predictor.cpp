@@ -168,6 +168,206 @@ void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_co
   }
 }
 
+int keep_consistent_per_sample(std::vector<PairEvidence>& evidence, int panel_count, double threshold,
+                               double keep_fraction, int max_rounds) {
+  const size_t m = evidence.size();
+  auto sides = [&](size_t k) { return evidence[k].panel_a == evidence[k].panel_b ? 1 : 2; };
+  auto panel_of = [&](size_t k, int side) { return side == 0 ? evidence[k].panel_a : evidence[k].panel_b; };
+  auto reading = [&](size_t k, int side) -> std::vector<float>& { return side == 0 ? evidence[k].a.prob : evidence[k].b.prob; };
+  std::vector<std::array<std::vector<float>, 2>> original(m);
+  std::vector<std::array<size_t, 2>> claimed(m, {0, 0});  // on-samples of the original readings
+  for (size_t k = 0; k < m; ++k)
+    for (int side = 0; side < sides(k); ++side) {
+      original[k][static_cast<size_t>(side)] = reading(k, side);
+      for (float v : reading(k, side)) claimed[k][static_cast<size_t>(side)] += v >= threshold;
+    }
+  std::vector<std::vector<bool>> locked(static_cast<size_t>(panel_count));
+  for (size_t k = 0; k < m; ++k)
+    for (int side = 0; side < sides(k); ++side) {
+      auto& l = locked.at(static_cast<size_t>(panel_of(k, side)));
+      if (l.empty()) l.assign(reading(k, side).size(), false);
+      SEAMNET_CHECK(l.size() == reading(k, side).size(), "evidence of one panel read at different samples");
+    }
+  std::vector<bool> committed(m, false), active(m, true);
+  int rounds = 0;
+  for (; rounds < std::max(1, max_rounds); ++rounds) {
+    // The pairs still open compete, on the samples no committed pair holds, with their original
+    // readings; a pair that has lost most of one side's claim to committed pairs competes no more.
+    std::vector<PairEvidence*> open;
+    std::vector<size_t> open_index;
+    for (size_t k = 0; k < m; ++k) {
+      if (committed[k]) continue;
+      for (int side = 0; side < sides(k); ++side) {
+        const auto& l = locked[static_cast<size_t>(panel_of(k, side))];
+        std::vector<float>& r = reading(k, side);
+        r = original[k][static_cast<size_t>(side)];
+        size_t free_on = 0;
+        for (size_t i = 0; i < r.size(); ++i) {
+          if (l[i]) r[i] = 0.0f;
+          free_on += r[i] >= threshold;
+        }
+        const size_t c = claimed[k][static_cast<size_t>(side)];
+        if (c > 0 && static_cast<double>(free_on) < keep_fraction * static_cast<double>(c)) active[k] = false;
+      }
+      if (!active[k]) {
+        for (int side = 0; side < sides(k); ++side) std::fill(reading(k, side).begin(), reading(k, side).end(), 0.0f);
+        continue;
+      }
+      open.push_back(&evidence[k]);
+      open_index.push_back(k);
+    }
+    {
+      std::vector<PairEvidence> view;  // keep_strongest_per_sample works on a vector: compete on copies
+      for (PairEvidence* e : open) view.push_back(*e);
+      keep_strongest_per_sample(view, panel_count);
+      for (size_t i = 0; i < open.size(); ++i) *open[i] = std::move(view[i]);
+    }
+    // Commit the pairs that kept at least keep_fraction of the claim on every side.
+    bool any = false;
+    for (size_t k : open_index) {
+      bool consistent = true;
+      for (int side = 0; side < sides(k); ++side) {
+        const size_t c = claimed[k][static_cast<size_t>(side)];
+        size_t kept = 0;
+        for (float v : reading(k, side)) kept += v >= threshold;
+        consistent = consistent && c > 0 && static_cast<double>(kept) >= keep_fraction * static_cast<double>(c);
+      }
+      if (!consistent) continue;
+      committed[k] = any = true;
+      for (int side = 0; side < sides(k); ++side) {
+        auto& l = locked[static_cast<size_t>(panel_of(k, side))];
+        const std::vector<float>& r = reading(k, side);
+        for (size_t i = 0; i < r.size(); ++i)
+          if (r[i] >= threshold) l[i] = true;
+      }
+    }
+    if (!any) break;
+  }
+  return rounds;
+}
+
+int ring_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group,
+                         const std::vector<Boundary>& boundaries, const std::vector<std::vector<double>>& connectivity,
+                         double threshold, double min_run_cm, int min_members) {
+  const int n = static_cast<int>(group.size());
+  SEAMNET_CHECK(boundaries.size() == group.size() && connectivity.size() == group.size(),
+                "ring_interchangeable: per-panel inputs of different sizes");
+  int rings = 0;
+  std::vector<int> ids(group.begin(), group.end());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  for (int id : ids) {
+    std::vector<int> members;
+    for (int p = 0; p < n; ++p)
+      if (group[static_cast<size_t>(p)] == id) members.push_back(p);
+    if (static_cast<int>(members.size()) < min_members) continue;
+    // Per member: the strongest and the combined (1 − Π(1 − m)) reading over its partners in the group.
+    std::vector<size_t> inner;
+    std::vector<std::vector<float>> peak(members.size()), any(members.size());
+    std::vector<const std::vector<double>*> positions(members.size(), nullptr);
+    auto slot = [&](int p) { return static_cast<size_t>(std::find(members.begin(), members.end(), p) - members.begin()); };
+    for (size_t k = 0; k < evidence.size(); ++k) {
+      const PairEvidence& e = evidence[k];
+      if (e.panel_a == e.panel_b || group[static_cast<size_t>(e.panel_a)] != id || group[static_cast<size_t>(e.panel_b)] != id)
+        continue;
+      inner.push_back(k);
+      for (const auto* side : {&e.a, &e.b}) {
+        const size_t m = slot(side == &e.a ? e.panel_a : e.panel_b);
+        if (peak[m].empty()) {
+          peak[m].assign(side->prob.size(), 0.0f);
+          any[m].assign(side->prob.size(), 1.0f);  // Π(1 − m) first
+          positions[m] = &side->position_cm;
+        }
+        SEAMNET_CHECK(peak[m].size() == side->prob.size(), "evidence of one panel read at different samples");
+        for (size_t i = 0; i < side->prob.size(); ++i) {
+          peak[m][i] = std::max(peak[m][i], side->prob[i]);
+          any[m][i] *= 1.0f - side->prob[i];
+        }
+      }
+    }
+    if (inner.empty()) continue;
+    // Every member must show exactly two sewn runs (its two sides), ordered along the axis that
+    // separates them most: the first and the second side.
+    struct Run {
+      size_t first, count;  // samples [first, first + count) cyclically
+    };
+    std::vector<std::array<Run, 2>> sides(members.size());
+    bool ok = true;
+    Vec2 axis(0, 0);
+    for (size_t m = 0; m < members.size() && ok; ++m) {
+      if (peak[m].empty()) {
+        ok = false;
+        break;
+      }
+      const size_t S = peak[m].size();
+      const double spacing = boundaries[static_cast<size_t>(members[m])].length() / static_cast<double>(S);
+      std::vector<Run> runs;
+      size_t start = 0;
+      while (start < S && peak[m][start] >= threshold) ++start;  // begin at an off sample
+      if (start == S) {
+        ok = false;
+        break;
+      }
+      for (size_t i = 1; i <= S; ++i) {
+        const size_t j = (start + i) % S;
+        if (peak[m][j] < threshold) continue;
+        size_t len = 0;
+        while (len < S && peak[m][(j + len) % S] >= threshold) ++len;
+        if (static_cast<double>(len) * spacing >= min_run_cm) runs.push_back({j, len});
+        i += len;
+      }
+      if (runs.size() != 2) {
+        ok = false;
+        break;
+      }
+      auto mid = [&](const Run& r) {
+        const auto& pos = *positions[m];
+        return boundaries[static_cast<size_t>(members[m])].point_at(pos[(r.first + r.count / 2) % S]);
+      };
+      const Vec2 d = mid(runs[1]) - mid(runs[0]);
+      if (m == 0) axis = std::abs(d.x()) >= std::abs(d.y()) ? Vec2(1, 0) : Vec2(0, 1);
+      if (d.dot(axis) < 0) std::swap(runs[0], runs[1]);
+      sides[m] = {runs[0], runs[1]};
+    }
+    if (!ok) continue;
+    // The ring, in panel order (any order of identical panels is as right as any other): member i's
+    // second side to member i + 1's first side.
+    double miss = 1;
+    for (size_t k : inner) miss *= 1 - evidence[k].pair_probability;
+    const double probability = 1 - std::pow(miss, 2.0 / static_cast<double>(members.size()));
+    std::vector<PairEvidence> ring;
+    for (size_t i = 0; i < members.size(); ++i) {
+      const size_t u = i, v = (i + 1) % members.size();
+      PairEvidence e;
+      auto reading = [&](size_t m, const Run& r) {
+        BoundaryEvidence b;
+        b.position_cm = *positions[m];
+        b.prob.assign(peak[m].size(), 0.0f);
+        for (size_t t = 0; t < r.count; ++t) {
+          const size_t j = (r.first + t) % peak[m].size();
+          b.prob[j] = 1.0f - any[m][j];
+        }
+        return b;
+      };
+      BoundaryEvidence bu = reading(u, sides[u][1]), bv = reading(v, sides[v][0]);
+      const int pu = members[u], pv = members[v];
+      e.panel_a = std::min(pu, pv);
+      e.panel_b = std::max(pu, pv);
+      e.a = pu < pv ? std::move(bu) : std::move(bv);
+      e.b = pu < pv ? std::move(bv) : std::move(bu);
+      e.pair_probability = std::max(probability, connectivity[static_cast<size_t>(pu)][static_cast<size_t>(pv)]);
+      ring.push_back(std::move(e));
+    }
+    std::vector<PairEvidence> kept;
+    for (size_t k = 0; k < evidence.size(); ++k)
+      if (std::find(inner.begin(), inner.end(), k) == inner.end()) kept.push_back(std::move(evidence[k]));
+    for (auto& e : ring) kept.push_back(std::move(e));
+    evidence = std::move(kept);
+    ++rings;
+  }
+  return rings;
+}
+
 std::vector<std::vector<double>> real_vertices(const std::vector<raster::CanonicalBoundary>& panels, double turn_deg) {
   std::vector<std::vector<double>> out;
   for (const raster::CanonicalBoundary& b : panels) {
@@ -647,6 +847,9 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     }
     evidence.push_back(std::move(e));
   }
+  if (options_.ring_interchangeable)
+    ring_interchangeable(evidence, raster::interchangeable_panels(in1), boundaries, out.connectivity,
+                         options_.reconstruct.threshold, options_.reconstruct.min_segment_cm, options_.ring_min_members);
   if (options_.resolve_twins) {
     std::vector<double> perimeter, area;
     for (const auto& panel : in2.panels) {
@@ -665,7 +868,10 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     resolve_twin_claims(evidence, perimeter, area, real_vertices(canon, options_.twins.vertex_turn_deg), pattern,
                         boundaries, options_.reconstruct, options_.twins);
   }
-  if (options_.exclusive_samples)
+  if (options_.exclusive_samples && options_.consistent_rounds > 0)
+    keep_consistent_per_sample(evidence, static_cast<int>(n), options_.reconstruct.threshold,
+                               options_.consistent_keep_fraction, options_.consistent_rounds);
+  else if (options_.exclusive_samples)
     keep_strongest_per_sample(evidence, static_cast<int>(n), options_.exclusive_pair_exponent);
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
   out.warnings = std::move(rec.warnings);

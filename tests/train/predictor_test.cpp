@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -245,6 +246,150 @@ TEST(KeepStrongestPerSample, PairExponentFavoursLikelyPairs) {
   EXPECT_EQ(weighted[1].a.prob, (std::vector<float>{0.0f, 0.9f}));  // 0.27 > 0.09 at sample 1
 }
 
+
+// Two torsos T1, T2 (panels 0, 1) and a sleeve's two identical halves S1, S2 (2, 3): every pair
+// claims samples 0–4 of both its panels, with values that cross when each panel is decided alone.
+std::vector<PairEvidence> crossed_claims() {
+  auto side = [](float v) { return reading({v, v, v, v, v, 0, 0, 0, 0, 0}); };
+  std::vector<PairEvidence> ev(4);
+  const int pairs[4][2] = {{0, 2}, {0, 3}, {1, 2}, {1, 3}};
+  const float values[4][2] = {{0.93f, 0.88f}, {0.92f, 0.89f}, {0.90f, 0.89f}, {0.91f, 0.90f}};
+  for (int k = 0; k < 4; ++k) {
+    ev[k].panel_a = pairs[k][0], ev[k].panel_b = pairs[k][1];
+    ev[k].a = side(values[k][0]);
+    ev[k].b = side(values[k][1]);
+  }
+  return ev;
+}
+
+bool on(const BoundaryEvidence& e) { return e.prob[0] > 0 && e.prob[4] > 0; }
+bool off(const BoundaryEvidence& e) {
+  return std::all_of(e.prob.begin(), e.prob.end(), [](float v) { return v == 0.0f; });
+}
+
+TEST(KeepConsistentPerSample, CrossedClaimsBecomeTwoWholePairs) {
+  // Alone, T1 keeps (T1, S1) (0.93 > 0.92) but S1 keeps (T2, S1) (0.89 > 0.88): (T1, S1) and
+  // (T2, S1) are left with one side each and only (T2, S2) is a seam.
+  auto alone = crossed_claims();
+  keep_strongest_per_sample(alone, 4);
+  EXPECT_TRUE(on(alone[0].a) && off(alone[0].b));
+  EXPECT_TRUE(off(alone[2].a) && on(alone[2].b));
+  EXPECT_TRUE(on(alone[3].a) && on(alone[3].b));
+  // One round is the same; in rounds (T2, S2) is committed first, (T2, S1) and (T1, S2) have lost
+  // a side to it, and (T1, S1) gets both of its sides.
+  auto one = crossed_claims();
+  EXPECT_EQ(keep_consistent_per_sample(one, 4, 0.2, 0.5, 1), 1);
+  for (size_t k = 0; k < one.size(); ++k) {
+    EXPECT_EQ(one[k].a.prob, alone[k].a.prob) << k;
+    EXPECT_EQ(one[k].b.prob, alone[k].b.prob) << k;
+  }
+  auto ev = crossed_claims();
+  EXPECT_EQ(keep_consistent_per_sample(ev, 4, 0.2), 2);  // commits in rounds 1 and 2, none in 3
+  EXPECT_TRUE(on(ev[0].a) && on(ev[0].b));
+  EXPECT_TRUE(off(ev[1].a) && off(ev[1].b));
+  EXPECT_TRUE(off(ev[2].a) && off(ev[2].b));
+  EXPECT_TRUE(on(ev[3].a) && on(ev[3].b));
+  EXPECT_EQ(ev[0].a.prob[0], 0.93f);  // values kept
+  EXPECT_EQ(ev[0].a.position_cm.size(), 10u);
+  ev[3].b.prob.push_back(0.5f);
+  EXPECT_THROW(keep_consistent_per_sample(ev, 4, 0.2), Error);
+}
+
+// `k` identical 10 × 30 rectangles (loop of 80 cm from the bottom-left corner, counter-clockwise:
+// bottom [0, 10), right [10, 40), top [40, 50), left [50, 80)), sampled every cm; every in-group
+// pair reads 0.4 on both long sides of both panels. Panel k is another piece sewn to panel 0.
+struct RingCase {
+  Pattern pattern;
+  std::vector<Boundary> boundaries;
+  std::vector<PairEvidence> evidence;
+  std::vector<int> group;
+  std::vector<std::vector<double>> connectivity;
+};
+
+RingCase ring_case(int k) {
+  namespace tp = testing_patterns;
+  RingCase c;
+  for (int i = 0; i < k; ++i) c.pattern.panels.push_back(tp::rect("g" + std::to_string(i), 0, 0, 10, 30));
+  c.pattern.panels.push_back(tp::rect("other", 0, 0, 20, 20));
+  c.boundaries = make_boundaries(c.pattern);
+  c.group.assign(static_cast<size_t>(k), 0);
+  c.group.push_back(1);
+  c.connectivity.assign(static_cast<size_t>(k + 1), std::vector<double>(static_cast<size_t>(k + 1), 0.3));
+  auto sides = [](int from1, int to1, int from2, int to2) {
+    std::vector<float> p(80, 0.0f);
+    for (int x = from1; x < to1; ++x) p[static_cast<size_t>(x)] = 0.4f;
+    for (int x = from2; x < to2; ++x) p[static_cast<size_t>(x)] = 0.4f;
+    return reading(p);
+  };
+  for (int a = 0; a < k; ++a)
+    for (int b = a + 1; b < k; ++b) {
+      PairEvidence e;
+      e.panel_a = a, e.panel_b = b, e.pair_probability = 0.3;
+      e.a = sides(11, 39, 51, 79);
+      e.b = sides(11, 39, 51, 79);
+      c.evidence.push_back(e);
+    }
+  PairEvidence other;
+  other.panel_a = 0, other.panel_b = k, other.pair_probability = 0.9;
+  other.a = sides(0, 10, 0, 0);
+  other.b = reading(std::vector<float>(80, 0.9f));
+  c.evidence.push_back(other);
+  return c;
+}
+
+TEST(RingInterchangeable, IdenticalGoresBecomeOneRing) {
+  RingCase c = ring_case(5);
+  ASSERT_EQ(ring_interchangeable(c.evidence, c.group, c.boundaries, c.connectivity, 0.2, 2.0), 1);
+  ASSERT_EQ(c.evidence.size(), 6u);  // the other pair and five ring pairs
+  EXPECT_EQ(c.evidence[0].panel_b, 5);
+  auto lit = [](const BoundaryEvidence& e, int from, int to) {  // exactly [from, to) on
+    for (int x = 0; x < 80; ++x)
+      if ((e.prob[static_cast<size_t>(x)] > 0) != (x >= from && x < to)) return false;
+    return true;
+  };
+  const float value = 1.0f - 0.6f * 0.6f * 0.6f * 0.6f;  // four in-group readings of 0.4 per panel
+  const double probability = 1.0 - std::pow(0.7, 10 * 2.0 / 5);
+  for (int i = 0; i < 5; ++i) {
+    const PairEvidence& e = c.evidence[static_cast<size_t>(i + 1)];
+    const int u = i, v = (i + 1) % 5;  // u's right side with v's left side
+    EXPECT_EQ(e.panel_a, std::min(u, v));
+    EXPECT_EQ(e.panel_b, std::max(u, v));
+    const BoundaryEvidence& right = u < v ? e.a : e.b;
+    const BoundaryEvidence& left = u < v ? e.b : e.a;
+    EXPECT_TRUE(lit(right, 11, 39)) << i;
+    EXPECT_TRUE(lit(left, 51, 79)) << i;
+    EXPECT_NEAR(right.prob[20], value, 1e-6);
+    EXPECT_NEAR(e.pair_probability, probability, 1e-9);
+  }
+  // The ring sews every gore's two sides once each.
+  const ReconstructOptions ro = PredictorOptions().reconstruct;
+  const ReconstructResult rec = reconstruct_seams(c.pattern, c.boundaries, c.evidence, ro);
+  int ring_seams = 0;
+  for (const Seam& s : rec.seams) ring_seams += s.panel_a < 5 && s.panel_b < 5;
+  EXPECT_EQ(ring_seams, 5);
+}
+
+TEST(RingInterchangeable, LeavesSmallGroupsAndOtherShapesAlone) {
+  {  // four identical panels: below min_members (cuffs come in fours and are two tubes)
+    RingCase c = ring_case(4);
+    const size_t before = c.evidence.size();
+    EXPECT_EQ(ring_interchangeable(c.evidence, c.group, c.boundaries, c.connectivity, 0.2, 2.0), 0);
+    EXPECT_EQ(c.evidence.size(), before);
+    EXPECT_EQ(ring_interchangeable(c.evidence, c.group, c.boundaries, c.connectivity, 0.2, 2.0, 4), 1);
+  }
+  {  // a member whose in-group maps show a third run (on the top edge)
+    RingCase c = ring_case(5);
+    for (int x = 41; x < 49; ++x) c.evidence[0].a.prob[static_cast<size_t>(x)] = 0.5f;
+    const size_t before = c.evidence.size();
+    EXPECT_EQ(ring_interchangeable(c.evidence, c.group, c.boundaries, c.connectivity, 0.2, 2.0), 0);
+    EXPECT_EQ(c.evidence.size(), before);
+  }
+  {  // mismatched inputs are an error
+    RingCase c = ring_case(5);
+    c.group.pop_back();
+    EXPECT_THROW(ring_interchangeable(c.evidence, c.group, c.boundaries, c.connectivity, 0.2, 2.0), Error);
+  }
+}
 
 // Twin claims. P (20 × 30) has its bottom edge [0, 20] claimed by two pairs: with Q1 (20 × 10), whose
 // top edge [30, 50] is 20 cm long, and with Q2, whose top edge is `q2_width` long. Both readings are

@@ -9,10 +9,11 @@
 ///  4. SeamNet with p_i as the semantics: one map per candidate pair on panel i's boundary.
 ///  5. Evidence per unordered pair: the map of (a, b) read at a's S boundary samples, the map of
 ///     (b, a) at b's, at the samples' stored-loop positions (reconstruct.h); c_ab as the pair
-///     probability; self pairs only when confident (self_pair_min_confidence); claims of twin
-///     partners on one stretch decided by length (resolve_twins); then, per panel and sample, only
-///     the strongest map keeps its value (exclusive_samples). reconstruct_seams
-///     turns it into seams.
+///     probability; self pairs only when confident (self_pair_min_confidence); identical panels
+///     sewn among themselves made a ring (ring_interchangeable); claims of twin partners on one
+///     stretch decided by length (resolve_twins); then, per panel and sample, only the strongest
+///     map keeps its value, both sides of a pair kept consistent (exclusive_samples,
+///     consistent_rounds). reconstruct_seams turns it into seams.
 /// Nothing but the panels' geometry is read: names, stitches, labels and placement of the input
 /// never reach the networks (build_garment_input enforces it).
 
@@ -117,6 +118,17 @@ struct PredictorOptions {
   bool exclusive_samples = true;
   /// α of keep_strongest_per_sample: maps compete by value · p_pair^α (0: by value alone).
   double exclusive_pair_exponent = 0;
+  /// > 0: exclusive samples keep both sides of a pair consistent (keep_consistent_per_sample), in
+  /// at most this many rounds; 0: each panel decided on its own (keep_strongest_per_sample).
+  /// gcd val point F1 0.7912 → 0.7955, connectivity F1 0.726 → 0.747 (docs/RESULTS.md "Session 9").
+  int consistent_rounds = 5;
+  double consistent_keep_fraction = 0.5;  ///< 0.3 and 0.7 were worse
+  /// Identical panels sewn to each other (the gores of a flared skirt) become a ring
+  /// (ring_interchangeable) before twins and exclusive samples. Up to interchangeable panels gcd
+  /// val point F1 0.7997 → 0.8179; the strict score falls (0.7955 → 0.7748): the ground truth
+  /// names one of the equally right rings (docs/RESULTS.md "Session 9").
+  bool ring_interchangeable = true;
+  int ring_min_members = 5;  ///< 4 rings cuffs that are two tubes of two
   /// Before exclusive samples, a stretch that two twin partners claim goes to the pair whose sides
   /// have equal lengths (resolve_twin_claims). Measured in docs/RESULTS.md ("Session 7: twin claims
   /// decided by length").
@@ -166,6 +178,36 @@ struct Prediction {
 /// the stage-1 connection probability; 1 for self pairs): a doubtful candidate pair loses the
 /// samples to a likely one. The kept values themselves are unchanged.
 void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_count, double pair_exponent = 0);
+
+/// keep_strongest_per_sample with both sides of a pair kept consistent. Deciding each panel on its
+/// own can cross two pairs: with a sleeve's two near-identical halves F and B and the two torsos,
+/// the front torso's armhole goes to (front, F) while F's cap goes to (back, F), and (front, F) is
+/// left with one side only. In rounds: the open pairs compete per sample (the strongest reading
+/// keeps its value); a pair that kept ≥ keep_fraction of its claim (samples ≥ threshold of its
+/// original readings) on every side is committed, and the samples it holds are locked; the others
+/// start the next round from their original readings on the unlocked samples, and one that has lost
+/// more than 1 − keep_fraction of a side's claim to locked samples drops out. Stops when a round
+/// commits nothing or after max_rounds. Returns the number of rounds that committed pairs. The
+/// first round is exactly keep_strongest_per_sample (α = 0).
+int keep_consistent_per_sample(std::vector<PairEvidence>& evidence, int panel_count, double threshold,
+                               double keep_fraction = 0.5, int max_rounds = 5);
+
+/// Identical panels sewn among themselves. The seam net cannot break the symmetry of interchangeable
+/// panels (raster::interchangeable_panels: identical inputs): for the twelve equal gores of a skirt
+/// every gore–gore map is the same blur over both side edges, at a low value, and stage 1 spreads
+/// its belief over all the partners. Per group of at least `min_members` whose in-group maps show,
+/// on every member, exactly two sewn runs (samples whose strongest in-group reading is ≥ threshold,
+/// runs ≥ min_run_cm), the runs are ordered along the axis that separates them on the first member,
+/// and the in-group evidence is replaced by a ring in panel order: member i's second side with
+/// member i + 1's first, the last member's with the first's. Which identical panel goes where is not
+/// in the pattern; any order is as right. Smaller groups are left alone: two identical panels are
+/// one pair already (reconstruction matches its two runs), and four identical cuffs are two tubes
+/// of two, not a ring (measured in docs/RESULTS.md, "Session 9"). A ring side's values are 1 − Π(1 − m) over the member's in-group
+/// readings; the ring pairs' probability is 1 − (Π over in-group pairs of (1 − c))^(2/k) (the
+/// chance of the ring's share of links), at least c itself. Returns the number of rings made.
+int ring_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group,
+                         const std::vector<Boundary>& boundaries, const std::vector<std::vector<double>>& connectivity,
+                         double threshold, double min_run_cm, int min_members = 5);
 
 /// Mirror twins: a sleeve's front and back halves (or a left and a right piece) have nearly the
 /// same outline, and the seam net cannot tell which of the two an armhole belongs to: both pairs
