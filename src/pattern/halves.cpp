@@ -215,4 +215,16 @@ std::vector<Seam> seams_on_wholes(const HalvedPattern& halved, const Pattern& in
   return out;
 }
 
+std::string on_wholes(const std::string& message, const HalvedPattern& halved, const Pattern& input) {
+  std::string out = message;
+  for (size_t i = 0; i < halved.origin.size(); ++i) {
+    if (!halved.origin[i].is_half) continue;
+    const std::string from = "'" + halved.pattern.panels[i].name + "'";
+    const std::string to = "'" + input.panels[static_cast<size_t>(halved.origin[i].whole)].name + "' (half)";
+    for (size_t at = out.find(from); at != std::string::npos; at = out.find(from, at + to.size()))
+      out.replace(at, from.size(), to);
+  }
+  return out;
+}
+
 }  // namespace seamnet

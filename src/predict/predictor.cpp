@@ -700,7 +700,7 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
     if (std::find(out.candidate_pairs.begin(), out.candidate_pairs.end(), p) == out.candidate_pairs.end())
       out.candidate_pairs.push_back(p);
   }
-  out.warnings = h.warnings;
+  for (const std::string& w : h.warnings) out.warnings.push_back(on_wholes(w, halved, input));
   out.seams = writable_seams(input, seams_on_wholes(halved, input, h.seams), out.warnings);
   out.seconds_stage1 = h.seconds_stage1;
   out.seconds_stage2 = h.seconds_stage2;

@@ -172,6 +172,17 @@ TEST(SeamsOnWholes, MapsPositionsDropsTheFoldAndJoinsHalvesIntoSelfStitches) {
   EXPECT_NEAR(out[2].a.length_cm, 10.5, 1e-9);
 }
 
+TEST(OnWholes, NamesHalvesByTheirPiece) {
+  Pattern p;
+  p.panels = {front(), rect("band", 30, 0, 40, 6)};
+  const HalvedPattern h = split_halves(p);
+  ASSERT_EQ(h.split_count, 1);
+  EXPECT_EQ(on_wholes("panels 'front#2' and 'band': sewn lengths differ 4.00x (dropped)", h, p),
+            "panels 'front' (half) and 'band': sewn lengths differ 4.00x (dropped)");
+  EXPECT_EQ(on_wholes("'front#1' and 'front#2'", h, p), "'front' (half) and 'front' (half)");
+  EXPECT_EQ(on_wholes("front#1 unquoted, 'band' whole", h, p), "front#1 unquoted, 'band' whole");
+}
+
 TEST(Rotated, TurnsGeometryAndMarksAndKeepsLengths) {
   Pattern p;
   p.panels = {front()};

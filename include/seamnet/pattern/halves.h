@@ -74,4 +74,8 @@ HalvedPattern split_halves(const Pattern& pattern, const HalvesOptions& options 
 /// become self-stitches.
 std::vector<Seam> seams_on_wholes(const HalvedPattern& halved, const Pattern& input, const std::vector<Seam>& seams);
 
+/// A message about panels of `halved.pattern` in the input's words: every quoted half's name
+/// ('<name>#1', '<name>#2') becomes '<name>' (half), since the halves exist only inside seamnet.
+std::string on_wholes(const std::string& message, const HalvedPattern& halved, const Pattern& input);
+
 }  // namespace seamnet
