@@ -174,17 +174,15 @@ void register_eval(CLI::App& app) {
                 map_threshold, no_twins, mirror_average, consistent, keep_fraction, no_ring, ring_min]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
-    std::string matcher_file = *matcher;
-    if (matcher_file.empty() && std::filesystem::exists(*models + "/matcher.json")) matcher_file = *models + "/matcher.json";
+    PredictorOptions po;
+    po.use_models(*models);
+    std::string matcher_file = matcher->empty() ? po.matcher_model : *matcher;
     if (*geometric) matcher_file.clear();
     if (opts->oracle && !matcher_file.empty())
       opts->oracle_reconstruct.matcher = std::make_shared<ClusterMatcher>(load_cluster_matcher(matcher_file));
     if (st->count("--drop-over-gathering")) opts->oracle_reconstruct.drop_over_gathering = *drop_gathering;
     if (st->count("--min-seam-confidence")) opts->oracle_reconstruct.min_seam_confidence = *min_conf;
     if (!opts->oracle) {
-      PredictorOptions po;
-      po.topology_model = *models + "/topology.pt";
-      po.seam_model = *models + "/seam.pt";
       po.resample_cm = *resample;
       po.connectivity_threshold = *conn_threshold;
       po.self_pair_min_confidence = *self_min;

@@ -159,8 +159,7 @@ void register_predict(CLI::App& app) {
     }
     PredictorOptions po;
     const std::string dir = a->models.empty() ? default_models_dir() : a->models;
-    po.topology_model = (fs::path(dir) / "topology.pt").string();
-    po.seam_model = (fs::path(dir) / "seam.pt").string();
+    po.use_models(dir);
     po.connectivity_threshold = a->threshold;
     po.max_partners = a->max_partners;
     po.resolve_twins = !a->no_twins;
@@ -169,7 +168,6 @@ void register_predict(CLI::App& app) {
     po.ring_interchangeable = !a->no_ring;
     po.front_by_neckline = !a->no_neckline;
     po.resample_cm = a->resample_cm;
-    if (fs::exists(fs::path(dir) / "matcher.json")) po.matcher_model = (fs::path(dir) / "matcher.json").string();
     const int workers = batch ? std::min<int>(a->threads, static_cast<int>(files.size())) : 1;
     // One LibTorch thread per worker: two intra-op threads were slower even for one file
     // (bench/predict_bench, 20 panels: 425 ms at 1 thread, 622-681 ms at 2; docs/RESULTS.md).

@@ -501,6 +501,13 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
   return count;
 }
 
+void PredictorOptions::use_models(const std::string& dir) {
+  const std::filesystem::path d(dir);
+  topology_model = (d / "topology.pt").string();
+  seam_model = (d / "seam.pt").string();
+  matcher_model = std::filesystem::exists(d / "matcher.json") ? (d / "matcher.json").string() : std::string();
+}
+
 Predictor::Predictor(const PredictorOptions& options) : options_(options) {
   for (const std::string& f : {options.topology_model, options.seam_model})
     SEAMNET_CHECK(std::filesystem::exists(f), f << ": model file not found (see models/MODEL_CARD.md, or pass --models DIR)");

@@ -137,10 +137,11 @@ struct PredictorOptions {
   /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
   /// to CAD exports that come as dense polylines).
   double resample_cm = 0;
-  /// Reconstruction settings for learned maps: sewn runs shorter than 2 cm are dropped (what is
-  /// left of a weak map where stronger ones took the samples; chosen on gcd val).
   /// Learned cluster matcher (matcher.h, `seamnet train matcher`); empty: geometric matching.
   std::string matcher_model;
+  /// The models of a folder: DIR/topology.pt, DIR/seam.pt and DIR/matcher.json when it exists
+  /// (else geometric matching), what `seamnet predict` and `eval stitches` read with --models DIR.
+  void use_models(const std::string& dir);
   /// Reconstruction for learned maps: a sample is sewn at map value ≥ 0.2 (after exclusive
   /// samples only the winning map has a value there), runs < 2 cm dropped, matched clusters whose
   /// lengths differ more than 3× dropped, seams below confidence 0.4 dropped (each measured on gcd
