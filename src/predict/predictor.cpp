@@ -139,11 +139,18 @@ double mean_on_probability(const std::vector<float>& prob) {
 
 }  // namespace
 
-void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_count, double pair_exponent) {
+namespace {
+
+// keep_strongest_per_sample on the pairs of `evidence` that `take` accepts (the others neither
+// compete nor change).
+template <typename Take>
+void strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_count, double pair_exponent, Take take) {
   // Every reading of panel p's boundary: all were read at p's samples in the same order.
   std::vector<std::vector<std::vector<float>*>> readings(static_cast<size_t>(panel_count));
   std::vector<std::vector<double>> weight(static_cast<size_t>(panel_count));
-  for (PairEvidence& e : evidence) {
+  for (size_t k = 0; k < evidence.size(); ++k) {
+    if (!take(k)) continue;
+    PairEvidence& e = evidence[k];
     const double w = pair_exponent > 0 ? std::pow(std::max(e.pair_probability, 1e-9), pair_exponent) : 1.0;
     readings.at(static_cast<size_t>(e.panel_a)).push_back(&e.a.prob);
     weight.at(static_cast<size_t>(e.panel_a)).push_back(w);
@@ -166,6 +173,12 @@ void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_co
         if (m != best) (*maps[m])[k] = 0.0f;
     }
   }
+}
+
+}  // namespace
+
+void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_count, double pair_exponent) {
+  strongest_per_sample(evidence, panel_count, pair_exponent, [](size_t) { return true; });
 }
 
 int keep_consistent_per_sample(std::vector<PairEvidence>& evidence, int panel_count, double threshold,
@@ -193,8 +206,8 @@ int keep_consistent_per_sample(std::vector<PairEvidence>& evidence, int panel_co
   for (; rounds < std::max(1, max_rounds); ++rounds) {
     // The pairs still open compete, on the samples no committed pair holds, with their original
     // readings; a pair that has lost most of one side's claim to committed pairs competes no more.
-    std::vector<PairEvidence*> open;
     std::vector<size_t> open_index;
+    std::vector<bool> open(m, false);
     for (size_t k = 0; k < m; ++k) {
       if (committed[k]) continue;
       for (int side = 0; side < sides(k); ++side) {
@@ -213,15 +226,10 @@ int keep_consistent_per_sample(std::vector<PairEvidence>& evidence, int panel_co
         for (int side = 0; side < sides(k); ++side) std::fill(reading(k, side).begin(), reading(k, side).end(), 0.0f);
         continue;
       }
-      open.push_back(&evidence[k]);
+      open[k] = true;
       open_index.push_back(k);
     }
-    {
-      std::vector<PairEvidence> view;  // keep_strongest_per_sample works on a vector: compete on copies
-      for (PairEvidence* e : open) view.push_back(*e);
-      keep_strongest_per_sample(view, panel_count);
-      for (size_t i = 0; i < open.size(); ++i) *open[i] = std::move(view[i]);
-    }
+    strongest_per_sample(evidence, panel_count, 0.0, [&](size_t k) { return static_cast<bool>(open[k]); });
     // Commit the pairs that kept at least keep_fraction of the claim on every side.
     bool any = false;
     for (size_t k : open_index) {
