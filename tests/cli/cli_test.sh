@@ -160,6 +160,10 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
     && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL predict-good: output incomplete"; }
   check predict-reads-output 0 "$BIN" info "$TMP/pred.json"
   check predict-max-partners 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred2.json" --max-partners 1 -j 1
+  # No identical panels in this pattern: --no-ring changes nothing.
+  check predict-no-ring 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nr.json" --no-ring -j 1
+  cmp -s "$TMP/pred.json" "$TMP/pred_nr.json" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL predict-no-ring: output differs without identical panels"; }
   check predict-bad 1 "$BIN" predict "$TMP/bad.json" -o "$TMP/pbad.json" --svg "$TMP/pbad.svg"
   expect_output predict-bad "bad.json"
   expect_absent predict-bad "$TMP/pbad.json"
