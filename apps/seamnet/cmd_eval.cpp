@@ -106,103 +106,73 @@ void register_eval_seam(CLI::App& eval) {
 
 }  // namespace
 
+// What `eval stitches` is told: the predictor's settings are bound to `po` directly.
+struct StitchArgs {
+  std::string data, json_out, split, split_part = "val", models = "models", matcher;
+  StitchEvalOptions eval;
+  PredictorOptions po;
+  bool no_twins = false, no_ring = false, inclusive = false, geometric = false;
+  bool oracle_graph = false, oracle_labels = false;
+};
+
 void register_eval(CLI::App& app) {
   auto* eval = app.add_subcommand("eval", "Evaluate predictions against ground truth");
   eval->require_subcommand(1);
   auto* st = eval->add_subcommand("stitches", "Stitch-level metrics over a folder of ground-truth patterns");
-  auto data = std::make_shared<std::string>();
-  auto json_out = std::make_shared<std::string>();
-  auto opts = std::make_shared<StitchEvalOptions>();
-  auto split = std::make_shared<std::string>();
-  auto split_part = std::make_shared<std::string>("val");
-  st->add_option("--data", *data, "folder of GarmentCode patterns with stitches")->required();
-  st->add_flag("--oracle", opts->oracle, "reconstruct from ground-truth seam maps (the ceiling of reconstruction)");
-  st->add_option("--json", *json_out, "write the scores (and per-garment point F1) as JSON");
-  st->add_option("--limit", opts->limit, "evaluate at most N patterns");
-  st->add_option("--split", *split, "split file (JSON with train/val id lists); evaluates its --part");
-  st->add_option("--part", *split_part, "which part of the split: train or val");
-  st->add_option("-j,--threads", opts->threads, "worker threads")->check(CLI::Range(1, 64));
-  auto models = std::make_shared<std::string>("models");
-  auto resample = std::make_shared<double>(0.0);
-  auto conn_threshold = std::make_shared<double>(PredictorOptions().connectivity_threshold);
-  auto self_min = std::make_shared<double>(PredictorOptions().self_pair_min_confidence);
-  auto max_partners = std::make_shared<int>(PredictorOptions().max_partners);
-  auto pair_exponent = std::make_shared<double>(PredictorOptions().exclusive_pair_exponent);
-  st->add_option("--pair-weight", *pair_exponent, "exclusive samples: maps compete by value * p_pair^this")->capture_default_str();
-  auto drop_gathering = std::make_shared<bool>(PredictorOptions().reconstruct.drop_over_gathering);
-  auto min_conf = std::make_shared<double>(PredictorOptions().reconstruct.min_seam_confidence);
-  st->add_option("--drop-over-gathering", *drop_gathering,
+  auto a = std::make_shared<StitchArgs>();
+  PredictorOptions& po = a->po;
+  st->add_option("--data", a->data, "folder of GarmentCode patterns with stitches")->required();
+  st->add_flag("--oracle", a->eval.oracle, "reconstruct from ground-truth seam maps (the ceiling of reconstruction)");
+  st->add_option("--json", a->json_out, "write the scores (and per-garment point F1) as JSON");
+  st->add_option("--limit", a->eval.limit, "evaluate at most N patterns");
+  st->add_option("--split", a->split, "split file (JSON with train/val id lists); evaluates its --part");
+  st->add_option("--part", a->split_part, "which part of the split: train or val");
+  st->add_option("-j,--threads", a->eval.threads, "worker threads")->check(CLI::Range(1, 64));
+  st->add_option("--pair-weight", po.exclusive_pair_exponent, "exclusive samples: maps compete by value * p_pair^this")->capture_default_str();
+  st->add_option("--drop-over-gathering", po.reconstruct.drop_over_gathering,
                  "reconstruction: drop matched clusters whose lengths differ > 3x (true/false; --oracle: only when given)")
       ->capture_default_str();
-  st->add_option("--min-seam-confidence", *min_conf,
+  st->add_option("--min-seam-confidence", po.reconstruct.min_seam_confidence,
                  "reconstruction: drop seams below this confidence (--oracle: only when given)")
       ->capture_default_str();
-  auto map_threshold = std::make_shared<double>(PredictorOptions().reconstruct.threshold);
-  st->add_option("--map-threshold", *map_threshold, "reconstruction: a boundary sample is sewn when its map value reaches this")
+  st->add_option("--map-threshold", po.reconstruct.threshold, "reconstruction: a boundary sample is sewn when its map value reaches this")
       ->capture_default_str();
-  auto no_twins = std::make_shared<bool>(false);
-  st->add_flag("--no-twins", *no_twins, "leave claims of twin partners to exclusive samples (ablation)");
-  auto mirror_average = std::make_shared<bool>(false);
-  st->add_flag("--mirror-average", *mirror_average, "average both networks' readings with those of the mirror image");
-  auto consistent = std::make_shared<int>(PredictorOptions().consistent_rounds);
-  st->add_option("--consistent-rounds", *consistent, "exclusive samples keep a pair's two sides consistent, in up to N rounds (0: per panel)")->capture_default_str();
-  auto keep_fraction = std::make_shared<double>(PredictorOptions().consistent_keep_fraction);
-  st->add_option("--consistent-keep", *keep_fraction, "consistent exclusive samples: share of a side's claim a pair must keep")->capture_default_str();
-  auto no_ring = std::make_shared<bool>(false);
-  st->add_flag("--no-ring", *no_ring, "leave identical panels sewn among themselves to exclusive samples (ablation)");
-  auto ring_min = std::make_shared<int>(PredictorOptions().ring_min_members);
-  st->add_option("--ring-min", *ring_min, "rings of identical panels: at least this many")->capture_default_str();
-  auto oracle_graph = std::make_shared<bool>(false);
-  auto oracle_labels = std::make_shared<bool>(false);
-  st->add_flag("--oracle-graph", *oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
-  st->add_flag("--oracle-labels", *oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");
-  st->add_option("--max-partners", *max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
-  st->add_option("--models", *models, "folder with topology.pt and seam.pt (without --oracle)")->capture_default_str();
-  st->add_option("--threshold", *conn_threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
-  st->add_option("--self-min", *self_min, "minimum confidence of a self-pair map (darts)")->capture_default_str();
-  auto inclusive = std::make_shared<bool>(false);
-  auto matcher = std::make_shared<std::string>();
-  auto geometric = std::make_shared<bool>(false);
-  st->add_option("--matcher", *matcher, "learned cluster matcher (default: <models>/matcher.json when it exists)");
-  st->add_flag("--geometric-matcher", *geometric, "match clusters by the geometric cost instead");
-  auto min_segment = std::make_shared<double>(PredictorOptions().reconstruct.min_segment_cm);
-  st->add_option("--min-segment-cm", *min_segment, "reconstruction: drop sewn runs shorter than this")->capture_default_str();
-  st->add_flag("--no-exclusive", *inclusive, "let several maps of a panel claim one boundary sample (ablation)");
-  st->add_option("--resample-cm", *resample, "resample the boundaries into straight pieces first (robustness)");
-  st->callback([data, json_out, opts, split, split_part, models, resample, conn_threshold, self_min, inclusive, min_segment, matcher, geometric, max_partners,
-                oracle_graph, oracle_labels, pair_exponent, drop_gathering, min_conf, st,
-                map_threshold, no_twins, mirror_average, consistent, keep_fraction, no_ring, ring_min]() {
+  st->add_flag("--no-twins", a->no_twins, "leave claims of twin partners to exclusive samples (ablation)");
+  st->add_flag("--mirror-average", po.mirror_average, "average both networks' readings with those of the mirror image");
+  st->add_option("--consistent-rounds", po.consistent_rounds, "exclusive samples keep a pair's two sides consistent, in up to N rounds (0: per panel)")->capture_default_str();
+  st->add_option("--consistent-keep", po.consistent_keep_fraction, "consistent exclusive samples: share of a side's claim a pair must keep")->capture_default_str();
+  st->add_flag("--no-ring", a->no_ring, "leave identical panels sewn among themselves to exclusive samples (ablation)");
+  st->add_option("--ring-min", po.ring_min_members, "rings of identical panels: at least this many")->capture_default_str();
+  st->add_flag("--oracle-graph", a->oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
+  st->add_flag("--oracle-labels", a->oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");
+  st->add_option("--max-partners", po.max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
+  st->add_option("--models", a->models, "folder with topology.pt and seam.pt (without --oracle)")->capture_default_str();
+  st->add_option("--threshold", po.connectivity_threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
+  st->add_option("--self-min", po.self_pair_min_confidence, "minimum confidence of a self-pair map (darts)")->capture_default_str();
+  st->add_option("--matcher", a->matcher, "learned cluster matcher (default: <models>/matcher.json when it exists)");
+  st->add_flag("--geometric-matcher", a->geometric, "match clusters by the geometric cost instead");
+  st->add_option("--min-segment-cm", po.reconstruct.min_segment_cm, "reconstruction: drop sewn runs shorter than this")->capture_default_str();
+  st->add_flag("--no-exclusive", a->inclusive, "let several maps of a panel claim one boundary sample (ablation)");
+  st->add_option("--resample-cm", po.resample_cm, "resample the boundaries into straight pieces first (robustness)");
+  st->callback([a, st]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
-    PredictorOptions po;
-    po.use_models(*models);
-    std::string matcher_file = matcher->empty() ? po.matcher_model : *matcher;
-    if (*geometric) matcher_file.clear();
-    if (opts->oracle && !matcher_file.empty())
-      opts->oracle_reconstruct.matcher = std::make_shared<ClusterMatcher>(load_cluster_matcher(matcher_file));
-    if (st->count("--drop-over-gathering")) opts->oracle_reconstruct.drop_over_gathering = *drop_gathering;
-    if (st->count("--min-seam-confidence")) opts->oracle_reconstruct.min_seam_confidence = *min_conf;
-    if (!opts->oracle) {
-      po.resample_cm = *resample;
-      po.connectivity_threshold = *conn_threshold;
-      po.self_pair_min_confidence = *self_min;
-      po.max_partners = *max_partners;
-      po.exclusive_pair_exponent = *pair_exponent;
-      po.reconstruct.drop_over_gathering = *drop_gathering;
-      po.reconstruct.min_seam_confidence = *min_conf;
-      po.reconstruct.threshold = *map_threshold;
-      po.exclusive_samples = !*inclusive;
-      po.resolve_twins = !*no_twins;
-      po.mirror_average = *mirror_average;
-      po.consistent_rounds = *consistent;
-      po.ring_interchangeable = !*no_ring;
-      po.ring_min_members = *ring_min;
-      po.consistent_keep_fraction = *keep_fraction;
-      po.reconstruct.min_segment_cm = *min_segment;
-      po.matcher_model = matcher_file;
+    StitchEvalOptions& opts = a->eval;
+    PredictorOptions po = a->po;
+    po.use_models(a->models);
+    if (!a->matcher.empty()) po.matcher_model = a->matcher;
+    if (a->geometric) po.matcher_model.clear();
+    if (opts.oracle && !po.matcher_model.empty())
+      opts.oracle_reconstruct.matcher = std::make_shared<ClusterMatcher>(load_cluster_matcher(po.matcher_model));
+    if (st->count("--drop-over-gathering")) opts.oracle_reconstruct.drop_over_gathering = po.reconstruct.drop_over_gathering;
+    if (st->count("--min-seam-confidence")) opts.oracle_reconstruct.min_seam_confidence = po.reconstruct.min_seam_confidence;
+    if (!opts.oracle) {
+      po.exclusive_samples = !a->inclusive;
+      po.resolve_twins = !a->no_twins;
+      po.ring_interchangeable = !a->no_ring;
       nn::set_num_threads(1);  // one LibTorch thread per evaluation worker
       predictor = std::make_unique<Predictor>(po);
-      const bool og = *oracle_graph, ol = *oracle_labels;
+      const bool og = a->oracle_graph, ol = a->oracle_labels;
       fn = [&predictor, og, ol](const Pattern& p, const std::vector<Boundary>&, const Pattern& truth) {
         if (!og && !ol) return predictor->predict(p).seams;
         OracleHints hints;
@@ -217,18 +187,18 @@ void register_eval(CLI::App& app) {
         return predictor->predict(p, &hints).seams;
       };
     }
-    if (!split->empty()) {
-      Json j = Json::parse(read_text_file(*split));
-      if (!j.contains(*split_part) || !j[*split_part].is_array())
-        throw Error(*split + ": no list named '" + *split_part + "'");
-      for (const auto& id : j[*split_part]) opts->ids.push_back(id.get<std::string>());
+    if (!a->split.empty()) {
+      Json j = Json::parse(read_text_file(a->split));
+      if (!j.contains(a->split_part) || !j[a->split_part].is_array())
+        throw Error(a->split + ": no list named '" + a->split_part + "'");
+      for (const auto& id : j[a->split_part]) opts.ids.push_back(id.get<std::string>());
     }
-    auto files = list_pattern_files(*data, opts->ids);
-    if (files.empty()) throw Error(*data + ": no pattern files found");
-    StitchEvalResult r = evaluate_stitch_predictor(files, fn, *opts);
-    std::cout << "cluster matcher: " << (matcher_file.empty() ? std::string("geometric") : matcher_file) << "\n"
+    auto files = list_pattern_files(a->data, opts.ids);
+    if (files.empty()) throw Error(a->data + ": no pattern files found");
+    StitchEvalResult r = evaluate_stitch_predictor(files, fn, opts);
+    std::cout << "cluster matcher: " << (po.matcher_model.empty() ? std::string("geometric") : po.matcher_model) << "\n"
               << format_stitch_scores(r);
-    if (!json_out->empty()) write_file_atomic(*json_out, stitch_scores_json(r).dump(2) + "\n");
+    if (!a->json_out.empty()) write_file_atomic(a->json_out, stitch_scores_json(r).dump(2) + "\n");
   });
   register_eval_topology(*eval);
   register_eval_seam(*eval);
