@@ -206,10 +206,10 @@ int keep_consistent_per_sample(std::vector<PairEvidence>& evidence, int panel_co
   for (; rounds < std::max(1, max_rounds); ++rounds) {
     // The pairs still open compete, on the samples no committed pair holds, with their original
     // readings; a pair that has lost most of one side's claim to committed pairs competes no more.
-    std::vector<size_t> open_index;
-    std::vector<bool> open(m, false);
+    // (A pair that dropped out was zeroed then and stays so.)
+    auto open = [&](size_t k) { return !committed[k] && active[k]; };
     for (size_t k = 0; k < m; ++k) {
-      if (committed[k]) continue;
+      if (!open(k)) continue;
       for (int side = 0; side < sides(k); ++side) {
         const auto& l = locked[static_cast<size_t>(panel_of(k, side))];
         std::vector<float>& r = reading(k, side);
@@ -222,17 +222,14 @@ int keep_consistent_per_sample(std::vector<PairEvidence>& evidence, int panel_co
         const size_t c = claimed[k][static_cast<size_t>(side)];
         if (c > 0 && static_cast<double>(free_on) < keep_fraction * static_cast<double>(c)) active[k] = false;
       }
-      if (!active[k]) {
+      if (!active[k])
         for (int side = 0; side < sides(k); ++side) std::fill(reading(k, side).begin(), reading(k, side).end(), 0.0f);
-        continue;
-      }
-      open[k] = true;
-      open_index.push_back(k);
     }
-    strongest_per_sample(evidence, panel_count, 0.0, [&](size_t k) { return static_cast<bool>(open[k]); });
+    strongest_per_sample(evidence, panel_count, 0.0, open);
     // Commit the pairs that kept at least keep_fraction of the claim on every side.
     bool any = false;
-    for (size_t k : open_index) {
+    for (size_t k = 0; k < m; ++k) {
+      if (!open(k)) continue;
       bool consistent = true;
       for (int side = 0; side < sides(k); ++side) {
         const size_t c = claimed[k][static_cast<size_t>(side)];
@@ -768,7 +765,8 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
   const int64_t num_labels = lp.size(1);
   std::vector<std::vector<float>> rows(static_cast<size_t>(n));
   for (int64_t i = 0; i < n; ++i) rows[i].assign(lp.data_ptr<float>() + i * num_labels, lp.data_ptr<float>() + (i + 1) * num_labels);
-  out.labels = decode_labels(rows, raster::interchangeable_panels(in1));
+  const std::vector<int> interchangeable = raster::interchangeable_panels(in1);
+  out.labels = decode_labels(rows, interchangeable);
   for (int64_t i = 0; i < n; ++i) {
     out.label_confidence.push_back(rows[i][static_cast<size_t>(out.labels[i])]);
     for (int64_t j = 0; j < n; ++j) out.connectivity[i][j] = i == j ? 0.0 : conn[i][j].item<double>();
@@ -863,7 +861,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     evidence.push_back(std::move(e));
   }
   if (options_.ring_interchangeable)
-    ring_interchangeable(evidence, raster::interchangeable_panels(in1), boundaries, out.connectivity,
+    ring_interchangeable(evidence, interchangeable, boundaries, out.connectivity,
                          options_.reconstruct.threshold, options_.reconstruct.min_segment_cm, options_.ring_min_members);
   if (options_.resolve_twins) {
     std::vector<double> perimeter, area;
