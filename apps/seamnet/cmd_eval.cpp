@@ -111,7 +111,7 @@ struct StitchArgs {
   std::string data, json_out, split, split_part = "val", models = "models", matcher;
   StitchEvalOptions eval;
   PredictorOptions po;
-  bool no_twins = false, no_ring = false, inclusive = false, geometric = false;
+  bool no_twins = false, no_ring = false, no_groups = false, inclusive = false, geometric = false;
   bool oracle_graph = false, oracle_labels = false;
 };
 
@@ -143,6 +143,8 @@ void register_eval(CLI::App& app) {
   st->add_option("--consistent-keep", po.consistent_keep_fraction, "consistent exclusive samples: share of a side's claim a pair must keep")->capture_default_str();
   st->add_flag("--no-ring", a->no_ring, "leave identical panels sewn among themselves to exclusive samples (ablation)");
   st->add_option("--ring-min", po.ring_min_members, "rings of identical panels: at least this many")->capture_default_str();
+  st->add_flag("--no-group-candidates", a->no_groups,
+              "leave pairs with interchangeable copies to their own stage-1 probability (ablation)");
   st->add_flag("--oracle-graph", a->oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
   st->add_flag("--oracle-labels", a->oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");
   st->add_option("--max-partners", po.max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
@@ -170,6 +172,7 @@ void register_eval(CLI::App& app) {
       po.exclusive_samples = !a->inclusive;
       po.resolve_twins = !a->no_twins;
       po.ring_interchangeable = !a->no_ring;
+      po.group_candidates = !a->no_groups;
       nn::set_num_threads(1);  // one LibTorch thread per evaluation worker
       predictor = std::make_unique<Predictor>(po);
       const bool og = a->oracle_graph, ol = a->oracle_labels;

@@ -48,7 +48,7 @@ struct Args {
   int threads = 2;
   double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
   int max_partners = PredictorOptions().max_partners;
-  bool no_twins = false, no_halves = false, no_neckline = false, no_ring = false;
+  bool no_twins = false, no_halves = false, no_neckline = false, no_ring = false, no_groups = false;
   std::string orientation = "grain";
   LoadOptions load;
 };
@@ -118,6 +118,8 @@ void register_predict(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-ring", a->no_ring,
                 "leave identical panels sewn among themselves (equal gores) unsewn instead of sewing them in a ring");
+  cmd->add_flag("--no-group-candidates", a->no_groups,
+                "leave pairs with interchangeable copies (equal cuffs) to their own stage-1 probability (ablation)");
   cmd->add_flag("--no-halves", a->no_halves,
                 "CAD input: show the networks symmetric pieces whole instead of as two halves (ablation)");
   cmd->add_flag("--no-neckline-rule", a->no_neckline,
@@ -166,6 +168,7 @@ void register_predict(CLI::App& app) {
     po.orientation = a->orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
     po.split_halves = !a->no_halves;
     po.ring_interchangeable = !a->no_ring;
+    po.group_candidates = !a->no_groups;
     po.front_by_neckline = !a->no_neckline;
     po.resample_cm = a->resample_cm;
     const int workers = batch ? std::min<int>(a->threads, static_cast<int>(files.size())) : 1;

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <numeric>
+#include <set>
 
 #include "seamnet/core/error.h"
 #include "seamnet/pattern/labels.h"
@@ -506,6 +508,141 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
   return count;
 }
 
+int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
+                           const std::vector<std::vector<double>>& connectivity, int max_members, double link_probability) {
+  const int n = static_cast<int>(group.size());
+  std::map<int, std::vector<int>> members;
+  for (int i = 0; i < n; ++i) members[group[static_cast<size_t>(i)]].push_back(i);
+  // (group, partner) -> evidence index per copy.
+  std::map<std::pair<int, int>, std::vector<size_t>> claims;
+  for (size_t k = 0; k < evidence.size(); ++k) {
+    const PairEvidence& e = evidence[k];
+    if (e.panel_a == e.panel_b || e.panel_a >= n || e.panel_b >= n) continue;
+    const int ga = group[static_cast<size_t>(e.panel_a)], gb = group[static_cast<size_t>(e.panel_b)];
+    if (ga == gb) continue;
+    auto fits = [&](int g) { return members[g].size() >= 2 && (max_members <= 0 || static_cast<int>(members[g].size()) <= max_members); };
+    if (fits(gb)) claims[{gb, e.panel_a}].push_back(k);
+    if (fits(ga)) claims[{ga, e.panel_b}].push_back(k);
+  }
+  auto copy_side = [&](size_t k, int g) -> const std::vector<float>& {
+    return group[static_cast<size_t>(evidence[k].panel_a)] == g ? evidence[k].a.prob : evidence[k].b.prob;
+  };
+  auto partner_side = [&](size_t k, int g) -> const std::vector<float>& {
+    return group[static_cast<size_t>(evidence[k].panel_a)] == g ? evidence[k].b.prob : evidence[k].a.prob;
+  };
+  auto count_on = [&](const std::vector<float>& r) {
+    size_t c = 0;
+    for (float v : r) c += v >= threshold;
+    return c;
+  };
+  struct Item {
+    int group, partner;
+    size_t strength;
+    std::vector<size_t> pairs;
+  };
+  std::vector<Item> items;
+  for (auto& [key, pairs] : claims) {
+    if (pairs.size() < 2) continue;
+    size_t strength = 0;
+    for (size_t k : pairs) strength = std::max(strength, count_on(partner_side(k, key.first)));
+    items.push_back({key.first, key.second, strength, pairs});
+  }
+  std::stable_sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.strength > y.strength; });
+  std::map<int, std::vector<bool>> taken;  // per copy
+  std::vector<bool> removed(evidence.size(), false);
+  int count = 0;
+  for (const Item& it : items) {
+    size_t best = 0;
+    double best_overlap = 2.0;
+    for (size_t m = 0; m < it.pairs.size(); ++m) {
+      const size_t k = it.pairs[m];
+      if (removed[k]) continue;
+      const int copy = group[static_cast<size_t>(evidence[k].panel_a)] == it.group ? evidence[k].panel_a : evidence[k].panel_b;
+      const std::vector<float>& r = copy_side(k, it.group);
+      auto& t = taken[copy];
+      if (t.empty()) t.assign(r.size(), false);
+      size_t on = 0, overlap = 0;
+      for (size_t i = 0; i < r.size(); ++i)
+        if (r[i] >= threshold) {
+          ++on;
+          overlap += t[i];
+        }
+      const double share = on > 0 ? static_cast<double>(overlap) / static_cast<double>(on) : 1.0;
+      if (share < best_overlap) {
+        best_overlap = share;
+        best = m;
+      }
+      if (share < 0.5) break;
+    }
+    const size_t keep = it.pairs[best];
+    if (removed[keep]) continue;
+    const int copy = group[static_cast<size_t>(evidence[keep].panel_a)] == it.group ? evidence[keep].panel_a : evidence[keep].panel_b;
+    const std::vector<float>& r = copy_side(keep, it.group);
+    auto& t = taken[copy];
+    for (size_t i = 0; i < r.size(); ++i)
+      if (r[i] >= threshold) t[i] = true;
+    for (size_t k : it.pairs)
+      if (k != keep && !removed[k]) {
+        removed[k] = true;
+        ++count;
+      }
+  }
+  // Tubes: two copies are sewn to each other only where their partners are (the same panel, a
+  // likely pair, or copies already paired so) — the cuffs of one sleeve's two halves, not of two
+  // sleeves.
+  if (!connectivity.empty()) {
+    std::vector<std::vector<int>> partners(static_cast<size_t>(n));
+    for (size_t k = 0; k < evidence.size(); ++k) {
+      const PairEvidence& e = evidence[k];
+      if (removed[k] || e.panel_a == e.panel_b) continue;
+      if (group[static_cast<size_t>(e.panel_a)] == group[static_cast<size_t>(e.panel_b)]) continue;
+      partners[static_cast<size_t>(e.panel_a)].push_back(e.panel_b);
+      partners[static_cast<size_t>(e.panel_b)].push_back(e.panel_a);
+    }
+    std::set<std::pair<int, int>> tubes;  // in-group pairs kept so far (a < b)
+    auto linked = [&](int g, int h, bool use_tubes) {
+      for (int q : partners[static_cast<size_t>(g)])
+        for (int r : partners[static_cast<size_t>(h)]) {
+          if (q == r || connectivity[static_cast<size_t>(q)][static_cast<size_t>(r)] >= link_probability) return true;
+          if (use_tubes && tubes.count({std::min(q, r), std::max(q, r)})) return true;
+        }
+      return false;
+    };
+    for (int pass = 0; pass < 2; ++pass) {
+      for (auto& [g, mem] : members) {
+        if (mem.size() < 3 || (max_members > 0 && static_cast<int>(mem.size()) > max_members)) continue;
+        std::vector<size_t> in_group;
+        for (size_t k = 0; k < evidence.size(); ++k)
+          if (!removed[k] && evidence[k].panel_a != evidence[k].panel_b && group[static_cast<size_t>(evidence[k].panel_a)] == g &&
+              group[static_cast<size_t>(evidence[k].panel_b)] == g)
+            in_group.push_back(k);
+        std::vector<bool> link(in_group.size());
+        std::map<int, bool> has_link;
+        for (size_t m = 0; m < in_group.size(); ++m) {
+          const PairEvidence& e = evidence[in_group[m]];
+          link[m] = linked(e.panel_a, e.panel_b, pass > 0);
+          if (link[m]) has_link[e.panel_a] = has_link[e.panel_b] = true;
+        }
+        if (has_link.empty()) continue;  // undecided: a later pass, with tubes
+        for (size_t m = 0; m < in_group.size(); ++m) {
+          const PairEvidence& e = evidence[in_group[m]];
+          if (link[m]) {
+            tubes.insert({e.panel_a, e.panel_b});
+          } else if (has_link[e.panel_a] || has_link[e.panel_b]) {
+            removed[in_group[m]] = true;
+            ++count;
+          }
+        }
+      }
+    }
+  }
+  std::vector<PairEvidence> kept;
+  for (size_t k = 0; k < evidence.size(); ++k)
+    if (!removed[k]) kept.push_back(std::move(evidence[k]));
+  evidence = std::move(kept);
+  return count;
+}
+
 void PredictorOptions::use_models(const std::string& dir) {
   const std::filesystem::path d(dir);
   topology_model = (d / "topology.pt").string();
@@ -786,6 +923,22 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
   auto within_cap = [&](int a, int b) {
     return options_.max_partners <= 0 || rank[a][b] < options_.max_partners || rank[b][a] < options_.max_partners;
   };
+  // With group_candidates: the chance that a connects to any copy of b (or b to any copy of a).
+  std::vector<std::vector<double>> pair_p = out.connectivity;
+  if (options_.group_candidates) {
+    std::map<int, std::vector<int>> copies;
+    for (int i = 0; i < n; ++i) copies[interchangeable[static_cast<size_t>(i)]].push_back(i);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) {
+        if (a == b || interchangeable[static_cast<size_t>(a)] == interchangeable[static_cast<size_t>(b)]) continue;
+        const auto& gb = copies[interchangeable[static_cast<size_t>(b)]];
+        if (gb.size() < 2) continue;
+        double none = 1.0;
+        for (int g : gb) none *= 1.0 - out.connectivity[a][g];
+        pair_p[a][b] = std::max(pair_p[a][b], 1.0 - none);
+        pair_p[b][a] = std::max(pair_p[b][a], 1.0 - none);
+      }
+  }
   std::vector<std::pair<int, int>> ordered;
   for (int a = 0; a < n; ++a) {
     if (options_.self_pairs) {
@@ -795,7 +948,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     for (int b = a + 1; b < n; ++b)
       if (oracle && oracle->use_pairs
               ? std::find(oracle->pairs.begin(), oracle->pairs.end(), std::make_pair(a, b)) != oracle->pairs.end()
-              : out.connectivity[a][b] >= threshold_ && within_cap(a, b)) {
+              : pair_p[a][b] >= threshold_ && within_cap(a, b)) {
         ordered.emplace_back(a, b);
         ordered.emplace_back(b, a);
         out.candidate_pairs.emplace_back(a, b);
@@ -846,7 +999,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     PairEvidence e;
     e.panel_a = a;
     e.panel_b = b;
-    e.pair_probability = a == b ? 1.0 : out.connectivity[a][b];
+    e.pair_probability = a == b ? 1.0 : pair_p[a][b];
     e.a = read_evidence(in2.panels[a].raster, mp + k * plane);
     if (mpm)
       average_with(e.a, read_evidence(in2m.panels[a].raster, mpm + k * plane), boundaries[a].length());
@@ -860,6 +1013,10 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     }
     evidence.push_back(std::move(e));
   }
+  if (options_.group_candidates)
+    assign_interchangeable(evidence, interchangeable, options_.reconstruct.threshold, out.connectivity,
+                           options_.ring_interchangeable ? options_.ring_min_members - 1 : 0,
+                           options_.group_link_probability);
   if (options_.ring_interchangeable)
     ring_interchangeable(evidence, interchangeable, boundaries, out.connectivity,
                          options_.reconstruct.threshold, options_.reconstruct.min_segment_cm, options_.ring_min_members);

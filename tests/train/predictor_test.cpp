@@ -295,6 +295,67 @@ TEST(KeepConsistentPerSample, CrossedClaimsBecomeTwoWholePairs) {
   EXPECT_THROW(keep_consistent_per_sample(ev, 4, 0.2), Error);
 }
 
+// Sleeve halves (panels 0 .. h − 1) and `copies` identical cuffs after them; every half claims
+// samples 0–4 of its own reading and of every cuff's (the cuff's top), and, with `tubes`, every two
+// cuffs claim samples 5–9 of each other (their sides). Ten samples per reading.
+std::vector<PairEvidence> cuff_claims(int halves, int copies, bool tubes) {
+  auto top = [] { return reading({0.8f, 0.8f, 0.8f, 0.8f, 0.8f, 0, 0, 0, 0, 0}); };
+  auto sides = [] { return reading({0, 0, 0, 0, 0, 0.6f, 0.6f, 0.6f, 0.6f, 0.6f}); };
+  std::vector<PairEvidence> ev;
+  for (int h = 0; h < halves; ++h)
+    for (int c = halves; c < halves + copies; ++c) ev.push_back({h, c, top(), top(), 0.9});
+  if (tubes)
+    for (int c = halves; c < halves + copies; ++c)
+      for (int d = c + 1; d < halves + copies; ++d) ev.push_back({c, d, sides(), sides(), 0.6});
+  return ev;
+}
+
+bool has_pair(const std::vector<PairEvidence>& ev, int a, int b) {
+  for (const auto& e : ev)
+    if (e.panel_a == a && e.panel_b == b) return true;
+  return false;
+}
+
+TEST(AssignInterchangeable, EachPartnerGetsItsOwnCopy) {
+  // Two sleeve halves, four equal cuffs: the halves' claims on the same stretch of the cuffs go to
+  // two different cuffs, and their pairs with the other cuffs are removed.
+  auto ev = cuff_claims(2, 4, false);
+  const std::vector<int> group = {0, 1, 2, 2, 2, 2};
+  EXPECT_EQ(assign_interchangeable(ev, group, 0.2), 6);
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_TRUE(has_pair(ev, 0, 2));
+  EXPECT_TRUE(has_pair(ev, 1, 3));
+  EXPECT_EQ(ev[0].a.prob[0], 0.8f);  // readings unchanged
+  // Groups above max_members are left alone, and so are pairs with a single panel.
+  auto big = cuff_claims(2, 4, false);
+  EXPECT_EQ(assign_interchangeable(big, group, 0.2, {}, 3), 0);
+  EXPECT_EQ(big.size(), 8u);
+  auto single = cuff_claims(2, 1, false);
+  EXPECT_EQ(assign_interchangeable(single, {0, 1, 2}, 0.2), 0);
+  EXPECT_EQ(single.size(), 2u);
+}
+
+TEST(AssignInterchangeable, CopiesFormTubesWhereTheirPartnersAreLinked) {
+  // Two sleeves of two halves each (0–1 and 2–3 sewn: p 0.9), four equal cuffs (4–7) that all claim
+  // each other's sides. Each half gets a cuff, and only the cuffs of one sleeve stay paired.
+  auto ev = cuff_claims(4, 4, true);
+  const std::vector<int> group = {0, 1, 2, 3, 4, 4, 4, 4};
+  std::vector<std::vector<double>> conn(8, std::vector<double>(8, 0.1));
+  conn[0][1] = conn[1][0] = conn[2][3] = conn[3][2] = 0.9;
+  EXPECT_EQ(assign_interchangeable(ev, group, 0.2, conn, 0, 0.7), 12 + 4);
+  ASSERT_EQ(ev.size(), 6u);
+  for (int h = 0; h < 4; ++h) EXPECT_TRUE(has_pair(ev, h, 4 + h)) << h;
+  EXPECT_TRUE(has_pair(ev, 4, 5));
+  EXPECT_TRUE(has_pair(ev, 6, 7));
+  EXPECT_FALSE(has_pair(ev, 4, 6));
+  EXPECT_FALSE(has_pair(ev, 5, 7));
+  // Without links (all halves unrelated) the in-group pairs stay undecided.
+  auto loose = cuff_claims(4, 4, true);
+  const std::vector<std::vector<double>> none(8, std::vector<double>(8, 0.1));
+  EXPECT_EQ(assign_interchangeable(loose, group, 0.2, none, 0, 0.7), 12);
+  EXPECT_EQ(loose.size(), 4u + 6u);
+}
+
 // `k` identical 10 × 30 rectangles (loop of 80 cm from the bottom-left corner, counter-clockwise:
 // bottom [0, 10), right [10, 40), top [40, 50), left [50, 80)), sampled every cm; every in-group
 // pair reads 0.4 on both long sides of both panels. Panel k is another piece sewn to panel 0.

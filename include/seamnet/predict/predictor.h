@@ -134,6 +134,16 @@ struct PredictorOptions {
   /// decided by length").
   bool resolve_twins = true;
   TwinOptions twins;
+  /// Interchangeable copies (four equal cuffs) share stage 1's belief: a sleeve half connects to
+  /// one of four copies, so each gets ~1/4 and the pair misses the candidate threshold. true: a
+  /// pair (a, b) with b one of a group of copies that a is not in is a candidate, and weighs its
+  /// seams, by the chance that a connects to any copy, 1 − Π(1 − c_ag); the copies' claims are
+  /// then shared out and their in-group pairs kept where their partners are linked
+  /// (assign_interchangeable, links at stage-1 probability ≥ group_link_probability). gcd val
+  /// point F1 0.7748 → 0.7763, up to interchangeable panels 0.8179 → 0.8251 (docs/RESULTS.md
+  /// "Session 10").
+  bool group_candidates = true;
+  double group_link_probability = 0.7;  ///< 0.3 / 0.5 / 0.9 within 0.001
   /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
   /// to CAD exports that come as dense polylines).
   double resample_cm = 0;
@@ -228,6 +238,22 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
                         const std::vector<double>& area_cm2, const std::vector<std::vector<double>>& vertices,
                         const Pattern& pattern, const std::vector<Boundary>& boundaries,
                         const ReconstructOptions& reconstruct, const TwinOptions& options = {});
+
+/// Interchangeable copies (raster::interchangeable_panels) have identical maps with every partner,
+/// so a partner q's claim on its side comes once per copy and exclusive samples would hand all of it
+/// to the first copy. Per group G of 2 to `max_members` copies (0: any number) and partner q ∉ G
+/// with evidence for ≥ 2 copies, q goes to one copy: partners in order of their strongest claim
+/// (samples of q's side ≥ threshold), each to the first copy on which its claim (the copy's side,
+/// ≥ threshold) overlaps what earlier partners took by less than half (else to the least taken
+/// one); q's pairs with the other copies are removed from `evidence`. Then, with `connectivity`
+/// (#N × #N stage-1 probabilities), in groups of ≥ 3 copies the pairs between two copies are kept
+/// only where the copies' partners are linked — the same panel, a pair with probability ≥
+/// link_probability, or copies already kept so (a second pass) — once a copy has such a link: the
+/// cuffs of one sleeve's two halves form a tube, not the cuffs of two sleeves. Which copy is which
+/// is not in the pattern. Returns the number of pairs removed.
+int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
+                           const std::vector<std::vector<double>>& connectivity = {}, int max_members = 0,
+                           double link_probability = 0.5);
 
 /// Per panel, the stored-loop positions of the canonical boundary's junctions (raster/canonical.h:
 /// the vertices an edge was merely split at are merged away, as a real CAD export has none) where
