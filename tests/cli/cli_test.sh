@@ -164,6 +164,9 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   check predict-no-ring 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nr.json" --no-ring -j 1
   cmp -s "$TMP/pred.json" "$TMP/pred_nr.json" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-ring: output differs without identical panels"; }
+  check predict-no-group-candidates 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ng.json" --no-group-candidates -j 1
+  cmp -s "$TMP/pred.json" "$TMP/pred_ng.json" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL predict-no-group-candidates: output differs without identical panels"; }
   check predict-bad 1 "$BIN" predict "$TMP/bad.json" -o "$TMP/pbad.json" --svg "$TMP/pbad.svg"
   expect_output predict-bad "bad.json"
   expect_absent predict-bad "$TMP/pbad.json"
