@@ -146,6 +146,9 @@ void register_eval(CLI::App& app) {
   st->add_flag("--no-group-candidates", a->no_groups,
               "leave pairs with interchangeable copies to their own stage-1 probability (ablation)");
   st->add_flag("--oracle-graph", a->oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
+  st->add_option("--anonymise", a->eval.anonymise_seed,
+                 "score each pattern anonymised as held-out runs are: panels shuffled (this seed), names, labels, placement gone")
+      ->check(CLI::Range(0, 2000000000));
   st->add_flag("--oracle-labels", a->oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");
   st->add_option("--max-partners", po.max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
   st->add_option("--models", a->models, "folder with topology.pt and seam.pt (without --oracle)")->capture_default_str();

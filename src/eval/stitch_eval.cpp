@@ -46,6 +46,11 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
     for (size_t i = next++; i < files.size(); i = next++) {
       try {
         Pattern truth = load_pattern(files[i]);
+        if (options.anonymise_seed >= 0) {
+          uint64_t h = static_cast<uint64_t>(options.anonymise_seed) * 0x9E3779B97F4A7C15ull;
+          for (unsigned char ch : std::filesystem::path(files[i]).filename().string()) h = (h ^ ch) * 0x100000001B3ull;
+          truth = anonymised(truth, h);
+        }
         std::vector<Boundary> bs = make_boundaries(truth);
         std::vector<Seam> gt = seams_from_stitches(truth, bs);
         Pattern input = truth;  // the predictor never sees the stitches

@@ -1,6 +1,8 @@
 #include "seamnet/pattern/pattern.h"
 
 #include <cmath>
+#include <numeric>
+#include <random>
 
 #include "seamnet/core/error.h"
 
@@ -59,6 +61,38 @@ Pattern rotated(const Pattern& pattern, double angle_deg) {
 Pattern mirrored(const Pattern& pattern) {
   Pattern out = pattern;
   for (Panel& p : out.panels) p.transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
+  return out;
+}
+
+Pattern anonymised(const Pattern& pattern, uint64_t seed, std::vector<int>* original) {
+  const int n = static_cast<int>(pattern.panels.size());
+  std::vector<int> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 rng(seed);
+  for (int i = n - 1; i > 0; --i) std::swap(order[static_cast<size_t>(i)], order[rng() % static_cast<uint64_t>(i + 1)]);
+  std::vector<int> where(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) where[static_cast<size_t>(order[static_cast<size_t>(k)])] = k;
+  Pattern out = pattern;
+  out.panels.clear();
+  for (int k = 0; k < n; ++k) {
+    Panel p = pattern.panels[static_cast<size_t>(order[static_cast<size_t>(k)])];
+    p.name = "panel_" + std::to_string(k);
+    p.extra.erase("label");
+    for (Edge& e : p.edges) e.extra.erase("label");
+    p.translation = Vec3::Zero();
+    p.rotation_deg = Vec3::Zero();
+    out.panels.push_back(std::move(p));
+  }
+  for (Stitch& s : out.stitches) {
+    s.a.panel = where.at(static_cast<size_t>(s.a.panel));
+    s.b.panel = where.at(static_cast<size_t>(s.b.panel));
+  }
+  if (out.extra.contains("pattern") && out.extra["pattern"].is_object() && out.extra["pattern"].contains("panel_order")) {
+    Json names = Json::array();
+    for (const Panel& p : out.panels) names.push_back(p.name);
+    out.extra["pattern"]["panel_order"] = names;
+  }
+  if (original) *original = order;
   return out;
 }
 

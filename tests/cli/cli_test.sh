@@ -145,6 +145,13 @@ if has_command train; then
   expect_output train-matcher "skipped $TMP/mdata/bad.json"
   check eval-matcher 0 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/m.json"
   expect_output eval-matcher "cluster matcher: $TMP/m.json"
+  # Anonymised (shuffled, renamed) patterns score the same through the oracle.
+  check eval-oracle-plain 0 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/m.json"
+  grep "point correspondence" "$TMP/out" >"$TMP/plain.txt"
+  check eval-oracle-anonymised 0 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/m.json" --anonymise 3
+  grep "point correspondence" "$TMP/out" | cmp -s - "$TMP/plain.txt" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL eval-oracle-anonymised: scores differ from the file order's"; }
+  check eval-anonymise-negative 105 "$BIN" eval stitches --data "$DATA/gc" --oracle --anonymise -1
   echo '{"format":"seamnet-cluster-matcher","version":1,"mean":[0]}' >"$TMP/badm.json"
   check eval-bad-matcher 1 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/badm.json"
   expect_output eval-bad-matcher "badm.json: field \"mean\""

@@ -43,6 +43,12 @@ struct StitchEvalOptions {
   bool oracle = false;
   int oracle_samples_per_cm = 2;
   ReconstructOptions oracle_reconstruct;  ///< e.g. a learned cluster matcher
+  /// ≥ 0: every pattern is first anonymised (pattern.h `anonymised`, seed mixed from this and the
+  /// file name) as held-out evaluations do — panel order shuffled, names, labels and placement
+  /// gone — and scored on that. The file order of GarmentCode patterns is structured (the left
+  /// cuff before the right one), so ties between identical panels broken in file order agree with
+  /// the file's names more often than chance would (docs/RESULTS.md "Session 10").
+  int64_t anonymise_seed = -1;
 };
 
 /// Pattern files under `dir` (recursively), sorted; filtered by `ids` when given.

@@ -98,6 +98,14 @@ Pattern rotated(const Pattern& pattern, double angle_deg);
 /// the other way round; lengths and arc-length positions unchanged).
 Pattern mirrored(const Pattern& pattern);
 
+/// The pattern as the held-out evaluations give it (`eval stitches --anonymise`): panels in an
+/// order shuffled by `seed`, named panel_0, panel_1, … in that order, without the `label` fields
+/// of panels and edges and with zero translation and rotation; stitches follow their panels. The
+/// geometry (vertex order, loop direction, edges) is unchanged. `original` (if given) receives,
+/// per panel of the result, its index in `pattern`. The same seed gives the same order on every
+/// platform (Fisher–Yates over std::mt19937_64).
+Pattern anonymised(const Pattern& pattern, uint64_t seed, std::vector<int>* original = nullptr);
+
 /// Throws seamnet::Error when the panel is not one closed loop or has degenerate geometry.
 void validate_panel(const Panel& panel);
 
