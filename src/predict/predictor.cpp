@@ -926,8 +926,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
   // With group_candidates: the chance that a connects to any copy of b (or b to any copy of a).
   std::vector<std::vector<double>> pair_p = out.connectivity;
   // Groups of copies that rings do not take (rings: ≥ ring_min_members).
-  const char* gmax = std::getenv("SEAMNET_GMAX");
-  const int max_copies = gmax ? std::atoi(gmax) : options_.ring_interchangeable ? options_.ring_min_members - 1 : 0;
+  const int max_copies = options_.ring_interchangeable ? options_.ring_min_members - 1 : 0;
   if (options_.group_candidates) {
     std::map<int, std::vector<int>> copies;
     for (int i = 0; i < n; ++i) copies[interchangeable[static_cast<size_t>(i)]].push_back(i);
@@ -1016,19 +1015,6 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     }
     evidence.push_back(std::move(e));
   }
-  auto dbg = [&](const char* stage) {
-    const char* f = std::getenv("SEAMNET_DBG");
-    if (!f) return;
-    for (const auto& e : evidence) {
-      const std::string& na = pattern.panels[e.panel_a].name; const std::string& nb = pattern.panels[e.panel_b].name;
-      if (na.find(f) == std::string::npos && nb.find(f) == std::string::npos) continue;
-      int ca = 0, cb = 0; float ma = 0, mb = 0;
-      for (float v : e.a.prob) { ca += v >= 0.2f; ma = std::max(ma, v); }
-      for (float v : e.b.prob) { cb += v >= 0.2f; mb = std::max(mb, v); }
-      fprintf(stderr, "%-9s %s-%s p=%.3f on %d/%d max %.2f/%.2f\n", stage, na.c_str(), nb.c_str(), e.pair_probability, ca, cb, ma, mb);
-    }
-  };
-  dbg("raw");
   if (options_.group_candidates)
     assign_interchangeable(evidence, interchangeable, options_.reconstruct.threshold, out.connectivity,
                            max_copies,
@@ -1059,7 +1045,6 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
                                options_.consistent_keep_fraction, options_.consistent_rounds);
   else if (options_.exclusive_samples)
     keep_strongest_per_sample(evidence, static_cast<int>(n), options_.exclusive_pair_exponent);
-  dbg("excl");
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams.

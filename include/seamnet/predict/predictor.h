@@ -136,12 +136,14 @@ struct PredictorOptions {
   TwinOptions twins;
   /// Interchangeable copies (four equal cuffs) share stage 1's belief: a sleeve half connects to
   /// one of four copies, so each gets ~1/4 and the pair misses the candidate threshold. true: a
-  /// pair (a, b) with b one of a group of copies that a is not in is a candidate, and weighs its
-  /// seams, by the chance that a connects to any copy, 1 − Π(1 − c_ag); the copies' claims are
-  /// then shared out and their in-group pairs kept where their partners are linked
-  /// (assign_interchangeable, links at stage-1 probability ≥ group_link_probability). gcd val
-  /// point F1 0.7748 → 0.7763, up to interchangeable panels 0.8179 → 0.8251 (docs/RESULTS.md
-  /// "Session 10").
+  /// pair (a, b) with b one of a group of 2 to ring_min_members − 1 copies (all sizes without
+  /// rings) that a is not in is a candidate, and weighs its seams, by the chance that a connects to
+  /// any copy, 1 − Π(1 − c_ag); the copies' claims are then shared out and their in-group pairs
+  /// kept where their partners are linked (assign_interchangeable, links at stage-1 probability ≥
+  /// group_link_probability). gcd val, anonymised (eval stitches --anonymise 1): seam F1 up to
+  /// interchangeable panels 0.802 → 0.825, connectivity F1 0.778 → 0.821, strict garment success
+  /// 0.323 → 0.327; the strict point F1 falls 0.7754 → 0.7670, since a copy's seam lands on the
+  /// file's copy only by chance (docs/RESULTS.md "Session 10").
   bool group_candidates = true;
   double group_link_probability = 0.7;  ///< 0.3 / 0.5 / 0.9 within 0.001
   /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
