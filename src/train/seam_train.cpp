@@ -15,6 +15,7 @@
 #include "seamnet/core/file_util.h"
 #include "seamnet/nn/runtime.h"
 #include "seamnet/train/checkpoint.h"
+#include "seamnet/train/epoch.h"
 #include "seamnet/train/progress.h"
 #include "seamnet/train/topology_train.h"
 
@@ -327,27 +328,16 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
     const int64_t phase_epoch = pretrain ? epoch - 1 : epoch - 1 - o.pretrain_epochs;
     const int64_t phase_total = (pretrain ? o.pretrain_epochs : o.epochs) * steps_per_epoch;
     const auto e0 = std::chrono::steady_clock::now();
-    std::mt19937 rng(static_cast<uint32_t>(o.seed * 1000003ULL + static_cast<uint64_t>(epoch)));
-    torch::manual_seed(o.seed * 7919ULL + static_cast<uint64_t>(epoch));
-    std::vector<size_t> order(train.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::shuffle(order.begin(), order.end(), rng);
-    order.resize(static_cast<size_t>(epoch_garments));
+    EpochDraw draw = draw_epoch(o.seed, epoch, train.size(), epoch_garments);
     net->train();
-    double sum_loss = 0, lr = o.lr;
-    int64_t seen = 0;
-    std::ostringstream prefix;
-    prefix << (pretrain ? "pretrain " : "finetune ") << epoch << "/" << total_epochs;
-    ProgressBar bar(prefix.str(), epoch_garments, "garments", o.progress);
-    for (int64_t b = 0; b < steps_per_epoch; ++b) {
-      lr = cosine_lr(o.lr, o.lr * o.lr_min_ratio, phase_epoch * steps_per_epoch + b, phase_total, o.warmup_steps);
-      set_learning_rate(opt, lr);
+    auto loss_of = [&](int64_t begin, int64_t end) {
       std::vector<SeamSample> batch;
       std::vector<nn::SeamGarmentTensors> inputs;
-      for (int64_t k = b * o.batch; k < std::min<int64_t>((b + 1) * o.batch, epoch_garments); ++k) {
-        const size_t gi = order[static_cast<size_t>(k)];
-        batch.push_back(stage1.empty() ? seam_sample(train[gi], &rng, o.sampling)
-                                       : seam_sample(train[gi], &rng, o.sampling, stage1[gi].semantics, stage1[gi].candidates));
+      for (int64_t k = begin; k < end; ++k) {
+        const size_t gi = draw.order[static_cast<size_t>(k)];
+        batch.push_back(stage1.empty()
+                            ? seam_sample(train[gi], &draw.rng, o.sampling)
+                            : seam_sample(train[gi], &draw.rng, o.sampling, stage1[gi].semantics, stage1[gi].candidates));
         inputs.push_back(batch.back().inputs);
       }
       torch::Tensor loss = torch::zeros({});
@@ -363,20 +353,16 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
         for (size_t k = 0; k < batch.size(); ++k)
           loss = loss + nn::seam_loss(outs[k], batch[k].targets, batch[k].inputs.boundary, batch[k].inputs.pairs, o.loss).total;
       }
-      loss = loss / static_cast<double>(batch.size());
-      opt.zero_grad();
-      loss.backward();
-      torch::nn::utils::clip_grad_norm_(net->parameters(), o.clip);
-      opt.step();
-      ++st.step;
-      sum_loss += loss.item<double>() * batch.size();
-      seen += static_cast<int64_t>(batch.size());
-      std::ostringstream post;
-      post << std::fixed << std::setprecision(4) << "loss " << sum_loss / seen << "  lr " << std::scientific
-           << std::setprecision(1) << lr;
-      bar.update(seen, post.str());
-    }
-    bar.finish();
+      return loss / static_cast<double>(batch.size());
+    };
+    std::ostringstream prefix;
+    prefix << (pretrain ? "pretrain " : "finetune ") << epoch << "/" << total_epochs;
+    const EpochStats e = train_epoch(
+        opt, net->parameters(), draw.order, o.batch,
+        [&](int64_t b) {
+          return cosine_lr(o.lr, o.lr * o.lr_min_ratio, phase_epoch * steps_per_epoch + b, phase_total, o.warmup_steps);
+        },
+        loss_of, o.clip, prefix.str(), o.progress, st.step);
     const SeamMetrics::Scores v = evaluate_seam(net, val, pretrain, true, o.sampling, false);
     st.epoch = epoch;
     const double score = val_score(v);
@@ -405,17 +391,14 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
     save_checkpoint(ckpt_path, kCheckpointFormat, nn::seam_net_options_to_json(net->options), *net, opt, st);
     const double epoch_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count();
     run_seconds += epoch_s;
-    log.row({static_cast<double>(epoch), pretrain ? 0.0 : 1.0, static_cast<double>(st.step), lr, sum_loss / seen,
+    log.row({static_cast<double>(epoch), pretrain ? 0.0 : 1.0, static_cast<double>(st.step), e.last_lr, e.mean_loss,
              v.pixel_dice, v.arc_dice, v.rle, v.overlap_ratio, v.empty_rate, epoch_s});
     if (o.progress)
       std::cerr << std::fixed << std::setprecision(4) << "  val PixelDice " << v.pixel_dice << "  ArcDice "
                 << v.arc_dice << "  RLE " << v.rle << "  overlap " << v.overlap_ratio << "  empty "
                 << v.empty_rate << (improved ? "  (best, saved)" : "") << "  " << format_duration(epoch_s) << "\n";
     result.epochs_done = static_cast<int>(epoch);
-    if (o.max_minutes > 0 && run_seconds > 60 * o.max_minutes) {
-      if (o.progress) std::cerr << "time budget of " << o.max_minutes << " min reached: stopping\n";
-      break;
-    }
+    if (over_budget(run_seconds, o.max_minutes, o.progress)) break;
   }
   result.best_score = st.best_score;
   result.best_epoch = static_cast<int>(st.best_epoch);

@@ -8,8 +8,6 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <numeric>
-#include <random>
 #include <sstream>
 
 #include "seamnet/core/error.h"
@@ -17,6 +15,7 @@
 #include "seamnet/nn/runtime.h"
 #include "seamnet/pattern/labels.h"
 #include "seamnet/train/checkpoint.h"
+#include "seamnet/train/epoch.h"
 #include "seamnet/train/progress.h"
 
 namespace seamnet::train {
@@ -189,8 +188,7 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
               "val_f1", "val_thr", "val_precision", "val_recall", "val_map", "seconds"},
              o.resume && st.epoch > 0);
 
-  const int64_t steps_per_epoch = (static_cast<int64_t>(train.size()) + o.batch - 1) / o.batch;
-  const int64_t total_steps = steps_per_epoch * o.epochs;
+  const int64_t total_steps = (static_cast<int64_t>(train.size()) + o.batch - 1) / o.batch * o.epochs;
   TopologyTrainResult result;
   result.best_score = st.best_score;
   result.best_epoch = static_cast<int>(st.best_epoch);
@@ -198,24 +196,12 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
 
   for (int64_t epoch = st.epoch + 1; epoch <= o.epochs; ++epoch) {
     const auto e0 = std::chrono::steady_clock::now();
-    std::mt19937 rng(static_cast<uint32_t>(o.seed * 1000003ULL + static_cast<uint64_t>(epoch)));
-    torch::manual_seed(o.seed * 7919ULL + static_cast<uint64_t>(epoch));
-    std::vector<size_t> order(train.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::shuffle(order.begin(), order.end(), rng);
+    EpochDraw draw = draw_epoch(o.seed, epoch, train.size());
     net->train();
-    double sum_loss = 0, sum_label = 0, sum_conn = 0, sum_cons = 0;
-    int64_t seen = 0;
-    std::ostringstream prefix;
-    prefix << "epoch " << epoch << "/" << o.epochs;
-    ProgressBar bar(prefix.str(), static_cast<int64_t>(train.size()), "garments", o.progress);
-    double lr = o.lr;
-    for (int64_t b = 0; b < steps_per_epoch; ++b) {
-      lr = cosine_lr(o.lr, o.lr * o.lr_min_ratio, st.step, total_steps, o.warmup_steps);
-      set_learning_rate(opt, lr);
+    double sum_label = 0, sum_conn = 0, sum_cons = 0;
+    auto loss_of = [&](int64_t begin, int64_t end) {
       std::vector<TopologySample> batch;
-      for (int64_t k = b * o.batch; k < std::min<int64_t>((b + 1) * o.batch, train.size()); ++k)
-        batch.push_back(topology_sample(train[order[static_cast<size_t>(k)]]));
+      for (int64_t k = begin; k < end; ++k) batch.push_back(topology_sample(train[draw.order[static_cast<size_t>(k)]]));
       std::vector<torch::Tensor> images, desc;
       for (const auto& s : batch) {
         images.push_back(s.inputs.images);
@@ -228,7 +214,7 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
       for (const auto& s : batch) {
         const int64_t n = s.labels.size(0);
         const nn::SampledGraph graph = nn::sample_training_graph(
-            s.connectivity, embed.narrow(0, offset, n), rng, o.graphs);
+            s.connectivity, embed.narrow(0, offset, n), draw.rng, o.graphs);
         const nn::TopologyOutput out =
             net->forward_graph(nodes.narrow(0, offset, n), s.inputs.pair_features, graph.adjacency);
         const nn::TopologyLossTerms t = nn::topology_loss(out, s.labels, s.connectivity, prior, o.loss);
@@ -238,20 +224,15 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
         sum_cons += t.consistency.item<double>();
         offset += n;
       }
-      loss = loss / static_cast<double>(batch.size());
-      opt.zero_grad();
-      loss.backward();
-      torch::nn::utils::clip_grad_norm_(net->parameters(), o.clip);
-      opt.step();
-      ++st.step;
-      sum_loss += loss.item<double>() * batch.size();
-      seen += static_cast<int64_t>(batch.size());
-      std::ostringstream post;
-      post << std::fixed << std::setprecision(4) << "loss " << sum_loss / seen << "  lr "
-           << std::scientific << std::setprecision(1) << lr;
-      bar.update(seen, post.str());
-    }
-    bar.finish();
+      return loss / static_cast<double>(batch.size());
+    };
+    std::ostringstream prefix;
+    prefix << "epoch " << epoch << "/" << o.epochs;
+    const EpochStats e = train_epoch(
+        opt, net->parameters(), draw.order, o.batch,
+        [&](int64_t) { return cosine_lr(o.lr, o.lr * o.lr_min_ratio, st.step, total_steps, o.warmup_steps); }, loss_of,
+        o.clip, prefix.str(), o.progress, st.step);
+    const double seen = static_cast<double>(e.garments);
 
     const TopologyMetrics::Scores v = evaluate_topology(net, val, false);
     const double score = val_score(v);
@@ -273,7 +254,7 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
     save_checkpoint(ckpt_path, kCheckpointFormat, nn::topology_net_options_to_json(net->options), *net, opt, st);
     const double epoch_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count();
     run_seconds += epoch_s;
-    log.row({static_cast<double>(epoch), static_cast<double>(st.step), lr, sum_loss / seen,
+    log.row({static_cast<double>(epoch), static_cast<double>(st.step), e.last_lr, e.mean_loss,
              sum_label / seen, sum_conn / seen, sum_cons / seen, v.label_accuracy, v.f1, v.threshold,
              v.precision, v.recall, v.average_precision, epoch_s});
     if (o.progress)
@@ -281,10 +262,7 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
                 << " %  E-F1 " << v.f1 << " @ " << v.threshold << "  MAP " << v.average_precision
                 << (improved ? "  (best, saved)" : "") << "  " << format_duration(epoch_s) << "\n";
     result.epochs_done = static_cast<int>(epoch);
-    if (o.max_minutes > 0 && run_seconds > 60 * o.max_minutes) {
-      if (o.progress) std::cerr << "time budget of " << o.max_minutes << " min reached: stopping\n";
-      break;
-    }
+    if (over_budget(run_seconds, o.max_minutes, o.progress)) break;
   }
   result.best_score = st.best_score;
   result.best_epoch = static_cast<int>(st.best_epoch);

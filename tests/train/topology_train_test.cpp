@@ -2,6 +2,7 @@
 // model with metadata, resume continuing the same run, mismatched resume rejected.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "nn/nn_test_util.h"
 #include "seamnet/core/error.h"
 #include "seamnet/raster/dataset.h"
+#include "seamnet/train/epoch.h"
 #include "seamnet/train/progress.h"
 #include "seamnet/train/topology_train.h"
 
@@ -118,6 +120,44 @@ TEST(TopologyTrain, MissingCacheIsAClearError) {
   EXPECT_THROW(cache_file("/nonexistent/cache", "train"), Error);
   const std::string dir = temp_dir("nocache");
   EXPECT_THROW(cache_file(dir, "train"), Error);  // folder without train.snc
+}
+
+TEST(TrainEpoch, DrawsTheSameOrderPerSeedAndStepsOncePerBatch) {
+  const EpochDraw a = draw_epoch(5, 2, 10), b = draw_epoch(5, 2, 10), c = draw_epoch(5, 3, 10);
+  EXPECT_EQ(a.order, b.order);
+  EXPECT_NE(a.order, c.order);
+  std::vector<size_t> sorted = a.order;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t k = 0; k < sorted.size(); ++k) EXPECT_EQ(sorted[k], k);  // a permutation
+  const EpochDraw cut = draw_epoch(5, 2, 10, 4);
+  EXPECT_EQ(cut.order, std::vector<size_t>(a.order.begin(), a.order.begin() + 4));
+
+  // Fit w to 3 on 7 garments in batches of 3 (3 + 3 + 1): three steps, batch k gets lr_at(k), the
+  // reported loss is the per-garment mean over the epoch.
+  torch::Tensor w = torch::zeros({1}, torch::requires_grad());
+  torch::optim::AdamW opt({w}, torch::optim::AdamWOptions(0.1).weight_decay(0));
+  std::vector<std::pair<int64_t, int64_t>> batches;
+  std::vector<double> rates;
+  double expected = 0;
+  int64_t step = 10;
+  const EpochStats e = train_epoch(
+      opt, {w}, draw_epoch(1, 1, 7).order, 3, [&](int64_t b) { rates.push_back(0.1 / (b + 1)); return rates.back(); },
+      [&](int64_t begin, int64_t end) {
+        batches.emplace_back(begin, end);
+        torch::Tensor loss = (w - 3).pow(2).sum();
+        expected += loss.item<double>() * static_cast<double>(end - begin);
+        return loss;
+      },
+      1.0, "test", false, step);
+  EXPECT_EQ(step, 13);
+  EXPECT_EQ(batches, (std::vector<std::pair<int64_t, int64_t>>{{0, 3}, {3, 6}, {6, 7}}));
+  EXPECT_EQ(e.garments, 7);
+  EXPECT_DOUBLE_EQ(e.last_lr, rates.back());
+  EXPECT_NEAR(e.mean_loss, expected / 7, 1e-9);
+  EXPECT_GT(w.item<double>(), 0.0);  // it moved toward 3
+  EXPECT_FALSE(over_budget(100, 0, false));
+  EXPECT_FALSE(over_budget(100, 2, false));
+  EXPECT_TRUE(over_budget(121, 2, false));
 }
 
 TEST(TrainProgress, CosineScheduleAndCsvHeaderCheck) {
