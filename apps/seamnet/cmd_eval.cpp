@@ -111,7 +111,7 @@ struct StitchArgs {
   std::string data, json_out, split, split_part = "val", models = "models", matcher;
   StitchEvalOptions eval;
   PredictorOptions po;
-  bool no_twins = false, no_ring = false, no_groups = false, inclusive = false, geometric = false;
+  bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_groups = false, inclusive = false, geometric = false;
   bool oracle_graph = false, oracle_labels = false;
 };
 
@@ -138,10 +138,14 @@ void register_eval(CLI::App& app) {
   st->add_option("--map-threshold", po.reconstruct.threshold, "reconstruction: a boundary sample is sewn when its map value reaches this")
       ->capture_default_str();
   st->add_flag("--no-twins", a->no_twins, "leave claims of twin partners to exclusive samples (ablation)");
+  st->add_flag("--no-loop-direction", a->no_loop_direction,
+               "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding between twins and copies (ablation)");
   st->add_flag("--mirror-average", po.mirror_average, "average both networks' readings with those of the mirror image");
   st->add_option("--consistent-rounds", po.consistent_rounds, "exclusive samples keep a pair's two sides consistent, in up to N rounds (0: per panel)")->capture_default_str();
   st->add_option("--consistent-keep", po.consistent_keep_fraction, "consistent exclusive samples: share of a side's claim a pair must keep")->capture_default_str();
   st->add_flag("--no-ring", a->no_ring, "leave identical panels sewn among themselves to exclusive samples (ablation)");
+  st->add_flag("--no-ring-partners", a->no_ring_partners,
+              "leave the panels along a ring's tops or hems to exclusive samples instead of sharing the members out (ablation)");
   st->add_option("--ring-min", po.ring_min_members, "rings of identical panels: at least this many")->capture_default_str();
   st->add_flag("--no-group-candidates", a->no_groups,
               "leave pairs with interchangeable copies to their own stage-1 probability (ablation)");
@@ -174,7 +178,10 @@ void register_eval(CLI::App& app) {
     if (!opts.oracle) {
       po.exclusive_samples = !a->inclusive;
       po.resolve_twins = !a->no_twins;
+      po.twins.by_loop_direction = !a->no_loop_direction;
+      po.copies_by_loop_direction = !a->no_loop_direction;
       po.ring_interchangeable = !a->no_ring;
+      po.ring_partners = !a->no_ring_partners;
       po.group_candidates = !a->no_groups;
       nn::set_num_threads(1);  // one LibTorch thread per evaluation worker
       predictor = std::make_unique<Predictor>(po);

@@ -48,7 +48,7 @@ struct Args {
   int threads = 2;
   double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
   int max_partners = PredictorOptions().max_partners;
-  bool no_twins = false, no_halves = false, no_neckline = false, no_ring = false, no_groups = false;
+  bool no_twins = false, no_loop_direction = false, no_halves = false, no_neckline = false, no_ring = false, no_ring_partners = false, no_groups = false;
   std::string orientation = "grain";
   LoadOptions load;
 };
@@ -111,6 +111,8 @@ void register_predict(CLI::App& app) {
   cmd->add_option("--models", a->models, "folder with topology.pt and seam.pt (default: the shipped models)");
   cmd->add_option("--threshold", a->threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
   cmd->add_flag("--no-twins", a->no_twins, "leave claims of twin partners to exclusive samples (ablation)");
+  cmd->add_flag("--no-loop-direction", a->no_loop_direction,
+               "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding between twins and copies (ablation)");
   cmd->add_option("--orientation", a->orientation,
                   "grain: turn the pattern so grain lines (DXF) stand vertical, the way stage 1 is surer of; "
                   "as-read: never turn")
@@ -118,6 +120,8 @@ void register_predict(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-ring", a->no_ring,
                 "leave identical panels sewn among themselves (equal gores) unsewn instead of sewing them in a ring");
+  cmd->add_flag("--no-ring-partners", a->no_ring_partners,
+                "leave a ring's waistband or flounce sewn to one member instead of shared out along the ring (ablation)");
   cmd->add_flag("--no-group-candidates", a->no_groups,
                 "leave pairs with interchangeable copies (equal cuffs) to their own stage-1 probability (ablation)");
   cmd->add_flag("--no-halves", a->no_halves,
@@ -165,9 +169,12 @@ void register_predict(CLI::App& app) {
     po.connectivity_threshold = a->threshold;
     po.max_partners = a->max_partners;
     po.resolve_twins = !a->no_twins;
+    po.twins.by_loop_direction = !a->no_loop_direction;
+    po.copies_by_loop_direction = !a->no_loop_direction;
     po.orientation = a->orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
     po.split_halves = !a->no_halves;
     po.ring_interchangeable = !a->no_ring;
+    po.ring_partners = !a->no_ring_partners;
     po.group_candidates = !a->no_groups;
     po.front_by_neckline = !a->no_neckline;
     po.resample_cm = a->resample_cm;

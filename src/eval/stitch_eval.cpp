@@ -67,8 +67,9 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
         const std::vector<raster::CanonicalBoundary> canon = raster::canonicalise(truth);
         const std::vector<int> group = raster::congruent_panels(canon);
         std::vector<int> perm;
-        parts[t].counts_interchangeable.add(
-            evaluate_stitches_interchangeable(bs, canon, group, gt, pred, options.metrics, &perm));
+        const StitchCounts ci = evaluate_stitches_interchangeable(bs, canon, group, gt, pred, options.metrics, &perm);
+        parts[t].counts_interchangeable.add(ci);
+        parts[t].per_garment_f1_interchangeable.emplace_back(files[i], score(ci).point_f1);
         if (*std::max_element(group.begin(), group.end()) + 1 < static_cast<int>(group.size()))
           ++parts[t].garments_with_congruent;
         for (size_t k = 0; k < perm.size(); ++k)
@@ -96,9 +97,13 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
     out.patterns += p.patterns;
     out.failures.insert(out.failures.end(), p.failures.begin(), p.failures.end());
     out.per_garment_f1.insert(out.per_garment_f1.end(), p.per_garment_f1.begin(), p.per_garment_f1.end());
+    out.per_garment_f1_interchangeable.insert(out.per_garment_f1_interchangeable.end(),
+                                              p.per_garment_f1_interchangeable.begin(),
+                                              p.per_garment_f1_interchangeable.end());
   }
   std::sort(out.failures.begin(), out.failures.end());
   std::sort(out.per_garment_f1.begin(), out.per_garment_f1.end());
+  std::sort(out.per_garment_f1_interchangeable.begin(), out.per_garment_f1_interchangeable.end());
   return out;
 }
 
@@ -155,6 +160,9 @@ Json stitch_scores_json(const StitchEvalResult& r) {
   Json g = Json::object();
   for (const auto& [f, v] : r.per_garment_f1) g[f] = v;
   j["garments"] = g;
+  Json gi = Json::object();
+  for (const auto& [f, v] : r.per_garment_f1_interchangeable) gi[f] = v;
+  j["garments_interchangeable"] = gi;
   return j;
 }
 

@@ -250,6 +250,102 @@ std::vector<Seam> permute_seams(const std::vector<Seam>& seams, const std::vecto
   return out;
 }
 
+namespace {
+
+// Per panel, its in-group partners (seams between two members of one group) in a cycle through
+// the whole group, or empty when the in-group seams are not one such cycle.
+std::vector<int> group_cycle(const std::vector<int>& members, const std::vector<int>& group,
+                             const std::vector<Seam>& seams) {
+  std::map<int, std::set<int>> next;
+  for (const Seam& s : seams)
+    if (s.panel_a != s.panel_b && group[s.panel_a] == group[s.panel_b] && group[s.panel_a] == group[members[0]]) {
+      next[s.panel_a].insert(s.panel_b);
+      next[s.panel_b].insert(s.panel_a);
+    }
+  if (members.size() < 3) return {};
+  for (int m : members)
+    if (next[m].size() != 2) return {};
+  std::vector<int> cycle{members[0]};
+  int prev = -1, cur = members[0];
+  while (true) {
+    const int to = *next[cur].begin() != prev ? *next[cur].begin() : *next[cur].rbegin();
+    if (to == members[0]) break;
+    if (std::find(cycle.begin(), cycle.end(), to) != cycle.end()) return {};
+    cycle.push_back(to);
+    prev = cur;
+    cur = to;
+  }
+  return cycle.size() == members.size() ? cycle : std::vector<int>{};
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> renaming_starts(const std::vector<Boundary>& boundaries, const std::vector<int>& group,
+                                              const std::vector<Seam>& truth, const std::vector<Seam>& predicted) {
+  const size_t n = group.size();
+  std::map<int, std::vector<int>> members;
+  for (size_t i = 0; i < n; ++i) members[group[i]].push_back(static_cast<int>(i));
+  // Votes: predicted member m sews stretch x of an outside panel q; the truth sews member m' there.
+  std::vector<std::vector<double>> vote(n, std::vector<double>(n, 0.0));
+  for (const Seam& p : predicted)
+    for (int side = 0; side < 2; ++side) {
+      const int m = side == 0 ? p.panel_a : p.panel_b, q = side == 0 ? p.panel_b : p.panel_a;
+      const BoundaryInterval& on_q = side == 0 ? p.b : p.a;
+      if (m == q || group[m] == group[q] || members[group[m]].size() < 2) continue;
+      for (const Seam& t : truth)
+        for (int tside = 0; tside < 2; ++tside) {
+          const int mt = tside == 0 ? t.panel_a : t.panel_b, qt = tside == 0 ? t.panel_b : t.panel_a;
+          if (qt != q || mt == qt || group[mt] != group[m]) continue;
+          vote[m][mt] += interval_overlap(on_q, tside == 0 ? t.b : t.a, boundaries[q].length());
+        }
+    }
+  std::vector<int> voted(n);
+  for (size_t i = 0; i < n; ++i) voted[i] = static_cast<int>(i);
+  for (const auto& [g, m] : members) {
+    if (m.size() < 2) continue;
+    std::vector<std::tuple<double, int, int>> offers;
+    for (int a : m)
+      for (int b : m)
+        if (vote[a][b] > 0) offers.emplace_back(-vote[a][b], a, b);
+    std::sort(offers.begin(), offers.end());
+    std::map<int, int> to;
+    std::set<int> taken;
+    for (const auto& [v, a, b] : offers)
+      if (!to.count(a) && !taken.count(b)) {
+        to[a] = b;
+        taken.insert(b);
+      }
+    for (int a : m)  // the rest: themselves where free, else what is left
+      if (!to.count(a) && !taken.count(a)) {
+        to[a] = a;
+        taken.insert(a);
+      }
+    for (int a : m)
+      if (!to.count(a))
+        for (int b : m)
+          if (!taken.count(b)) {
+            to[a] = b;
+            taken.insert(b);
+            break;
+          }
+    for (int a : m) voted[a] = to[a];
+  }
+  std::vector<std::vector<int>> starts{voted};
+  // Rings: each turn and reflection of the predicted cycle onto the true one.
+  for (const auto& [g, m] : members) {
+    const std::vector<int> pc = group_cycle(m, group, predicted), tc = group_cycle(m, group, truth);
+    if (pc.empty() || tc.empty()) continue;
+    const int64_t k = static_cast<int64_t>(pc.size());
+    for (int64_t r = 0; r < k; ++r)
+      for (int64_t dir : {1, -1}) {
+        std::vector<int> start = voted;
+        for (int64_t i = 0; i < k; ++i) start[pc[i]] = tc[((r + dir * i) % k + k) % k];
+        starts.push_back(std::move(start));
+      }
+  }
+  return starts;
+}
+
 StitchCounts evaluate_stitches_interchangeable(const std::vector<Boundary>& boundaries,
                                                const std::vector<raster::CanonicalBoundary>& canonical,
                                                const std::vector<int>& group, const std::vector<Seam>& truth,
@@ -268,6 +364,17 @@ StitchCounts evaluate_stitches_interchangeable(const std::vector<Boundary>& boun
   for (size_t i = 0; i < n; ++i) members[group[i]].push_back(static_cast<int>(i));
   bool any = false;
   for (const auto& [g, m] : members) any |= m.size() >= 2 && m.size() <= kMaxGroup;
+  if (any) {
+    // Other starting points (swaps alone get stuck: turning a ring of twelve gores takes many
+    // swaps, none of which helps on its own); the best start is climbed from.
+    for (const std::vector<int>& start : renaming_starts(boundaries, group, truth, predicted)) {
+      const StitchCounts c = evaluate_stitches(boundaries, truth, permute_seams(predicted, start, canonical), options);
+      if (right(c) > right(best)) {
+        best = c;
+        perm = start;
+      }
+    }
+  }
   for (int pass = 0; any && pass < 8; ++pass) {
     bool improved = false;
     for (const auto& [g, m] : members) {

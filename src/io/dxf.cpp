@@ -914,6 +914,7 @@ Pattern parse_dxf(const std::string& text, const std::string& source, const DxfR
   const PieceReader reader(groups, source);
   Pattern out;
   out.source = source;
+  out.garmentcode_loops = false;
 
   // Style system text (ENTITIES), and where each block is placed.
   std::map<std::string, std::string> style;

@@ -752,6 +752,7 @@ class SvgReader {
     if (local(root.name) != "svg")
       throw ParseError(src_, describe(root), "the root element is <" + root.name + ">, not <svg>: not an SVG file");
     out_.source = src_;
+    out_.garmentcode_loops = false;
 
     // Viewport in cm, viewBox, and the Y flip.
     std::string unit = "px";

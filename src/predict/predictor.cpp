@@ -253,9 +253,28 @@ int keep_consistent_per_sample(std::vector<PairEvidence>& evidence, int panel_co
   return rounds;
 }
 
+std::vector<SampleRun> runs_above(const std::vector<float>& prob, double threshold, double spacing_cm,
+                                  double min_run_cm) {
+  std::vector<SampleRun> runs;
+  const size_t S = prob.size();
+  size_t start = 0;
+  while (start < S && prob[start] >= threshold) ++start;  // begin at an off sample
+  if (start == S) return runs;                             // none, or no end to any
+  for (size_t i = 1; i <= S; ++i) {
+    const size_t j = (start + i) % S;
+    if (prob[j] < threshold) continue;
+    size_t len = 0;
+    while (len < S && prob[(j + len) % S] >= threshold) ++len;
+    if (static_cast<double>(len) * spacing_cm >= min_run_cm) runs.push_back({j, len});
+    i += len;
+  }
+  return runs;
+}
+
 int ring_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group,
                          const std::vector<Boundary>& boundaries, const std::vector<std::vector<double>>& connectivity,
-                         double threshold, double min_run_cm, int min_members) {
+                         double threshold, double min_run_cm, int min_members,
+                         std::vector<InterchangeableRing>* rings_out) {
   const int n = static_cast<int>(group.size());
   SEAMNET_CHECK(boundaries.size() == group.size() && connectivity.size() == group.size(),
                 "ring_interchangeable: per-panel inputs of different sizes");
@@ -295,9 +314,7 @@ int ring_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<
     if (inner.empty()) continue;
     // Every member must show exactly two sewn runs (its two sides), ordered along the axis that
     // separates them most: the first and the second side.
-    struct Run {
-      size_t first, count;  // samples [first, first + count) cyclically
-    };
+    using Run = SampleRun;
     std::vector<std::array<Run, 2>> sides(members.size());
     bool ok = true;
     Vec2 axis(0, 0);
@@ -308,21 +325,7 @@ int ring_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<
       }
       const size_t S = peak[m].size();
       const double spacing = boundaries[static_cast<size_t>(members[m])].length() / static_cast<double>(S);
-      std::vector<Run> runs;
-      size_t start = 0;
-      while (start < S && peak[m][start] >= threshold) ++start;  // begin at an off sample
-      if (start == S) {
-        ok = false;
-        break;
-      }
-      for (size_t i = 1; i <= S; ++i) {
-        const size_t j = (start + i) % S;
-        if (peak[m][j] < threshold) continue;
-        size_t len = 0;
-        while (len < S && peak[m][(j + len) % S] >= threshold) ++len;
-        if (static_cast<double>(len) * spacing >= min_run_cm) runs.push_back({j, len});
-        i += len;
-      }
+      std::vector<Run> runs = runs_above(peak[m], threshold, spacing, min_run_cm);
       if (runs.size() != 2) {
         ok = false;
         break;
@@ -370,9 +373,308 @@ int ring_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<
       if (std::find(inner.begin(), inner.end(), k) == inner.end()) kept.push_back(std::move(evidence[k]));
     for (auto& e : ring) kept.push_back(std::move(e));
     evidence = std::move(kept);
+    if (rings_out) rings_out->push_back({members, sides});
     ++rings;
   }
   return rings;
+}
+
+namespace {
+
+// Stored-loop distance from sample `first` forward to sample i (cm).
+double along_run(const std::vector<double>& pos, size_t first, size_t i, double loop_cm) {
+  double d = pos[i] - pos[first];
+  return d < 0 ? d + loop_cm : d;
+}
+
+SampleRun longest(const std::vector<SampleRun>& runs) {
+  SampleRun best;
+  for (const SampleRun& r : runs)
+    if (r.count > best.count) best = r;
+  return best;
+}
+
+// Grows a run of `prob` ≥ threshold to the corners (stored-loop positions, sorted) just outside its
+// ends, each end by at most max_grow times the run's length (an end within inside_cm past a corner
+// stays): the seam net lights a waistband's
+// edge only partly where it cannot tell which gore takes which part. The new samples get the run's
+// mean value.
+SampleRun grow_to_corners(const SampleRun& run, std::vector<float>& prob, const std::vector<double>& pos,
+                          double loop_cm, const std::vector<double>& corners, double max_grow, double inside_cm) {
+  const size_t S = prob.size();
+  if (corners.empty() || run.count == 0 || run.count >= S) return run;
+  const size_t last = (run.first + run.count - 1) % S;
+  const double from = pos[run.first], to = pos[last];
+  const double length = along_run(pos, run.first, last, loop_cm);
+  // To the nearest corner before the start and after the end; an end up to `inside_cm` past a
+  // corner is at that corner already (the map's ends are blurred).
+  double back = loop_cm, ahead = loop_cm;
+  for (double c : corners) {
+    back = std::min(back, std::fmod(from - c + inside_cm + 2 * loop_cm, loop_cm) - inside_cm);
+    ahead = std::min(ahead, std::fmod(c - to + inside_cm + 2 * loop_cm, loop_cm) - inside_cm);
+  }
+  double mean = 0;
+  for (size_t t = 0; t < run.count; ++t) mean += prob[(run.first + t) % S];
+  mean /= static_cast<double>(run.count);
+  SampleRun out = run;
+  const double limit = max_grow * length;
+  if (back > 0 && back <= limit)
+    while (out.count < S) {
+      const size_t i = (out.first + S - 1) % S;
+      if (std::fmod(from - pos[i] + 2 * loop_cm, loop_cm) > back + 1e-9) break;
+      prob[i] = std::max(prob[i], static_cast<float>(mean));
+      out.first = i;
+      ++out.count;
+    }
+  if (ahead > 0 && ahead <= limit)
+    while (out.count < S) {
+      const size_t i = (out.first + out.count) % S;
+      if (std::fmod(pos[i] - to + 2 * loop_cm, loop_cm) > ahead + 1e-9) break;
+      prob[i] = std::max(prob[i], static_cast<float>(mean));
+      ++out.count;
+    }
+  return out;
+}
+
+// Samples shared by two cyclic runs of S samples.
+size_t run_overlap(const SampleRun& x, const SampleRun& y, size_t S) {
+  size_t n = 0;
+  for (size_t t = 0; t < x.count; ++t) {
+    const size_t i = (x.first + t) % S;
+    if ((i + S - y.first) % S < y.count) ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<InterchangeableRing>& rings,
+                        const std::vector<Boundary>& boundaries, const std::vector<std::vector<double>>& connectivity,
+                        const std::vector<std::vector<double>>& corners, double threshold, double min_run_cm,
+                        double max_length_ratio, double link_cm) {
+  static const std::vector<double> kNone;
+  auto corners_of = [&](int panel) -> const std::vector<double>& {
+    return static_cast<size_t>(panel) < corners.size() ? corners[static_cast<size_t>(panel)] : kNone;
+  };
+  constexpr double kMaxGrow = 1.0, kCornerCm = 1.5;
+
+  int shared = 0;
+  for (const InterchangeableRing& ring : rings) {
+    const size_t N = ring.members.size();
+    if (N < 2 || ring.sides.size() != N) continue;
+    std::map<int, size_t> slot;
+    for (size_t t = 0; t < N; ++t) slot[ring.members[t]] = t;
+    // The members' sample layout (identical panels: one layout), and the pairs with outside panels.
+    std::vector<const std::vector<double>*> member_pos(N, nullptr);
+    std::map<int, std::vector<std::pair<size_t, size_t>>> by_partner;  // partner → (member slot, evidence index)
+    for (size_t k = 0; k < evidence.size(); ++k) {
+      const PairEvidence& e = evidence[k];
+      const bool in_a = slot.count(e.panel_a) > 0, in_b = slot.count(e.panel_b) > 0;
+      if (in_a) member_pos[slot[e.panel_a]] = &e.a.position_cm;
+      if (in_b && e.panel_a != e.panel_b) member_pos[slot[e.panel_b]] = &e.b.position_cm;
+      if (e.panel_a == e.panel_b || in_a == in_b) continue;
+      by_partner[in_a ? e.panel_b : e.panel_a].push_back({slot[in_a ? e.panel_a : e.panel_b], k});
+    }
+    if (std::find(member_pos.begin(), member_pos.end(), nullptr) != member_pos.end()) continue;
+    const size_t S = member_pos[0]->size();
+    bool same_layout = S > 0;
+    for (const auto* p : member_pos) same_layout &= p->size() == S;
+    if (!same_layout) continue;
+    const double member_cm = boundaries[static_cast<size_t>(ring.members[0])].length();
+    const double member_spacing = member_cm / static_cast<double>(S);
+
+    struct Partner {
+      int panel = -1;
+      std::vector<float> peak, member_peak;  // strongest reading over the members: partner side, member side
+      const std::vector<double>* pos = nullptr;
+      SampleRun run, member_run;
+      double length_cm = 0, any = 0;
+    };
+    std::vector<Partner> partners;
+    auto mid_of = [S](const SampleRun& r) { return (r.first + r.count / 2) % S; };
+    auto inside = [S](const SampleRun& r, size_t i) { return (i + S - r.first) % S < r.count; };
+    for (const auto& [panel, pairs] : by_partner) {
+      if (pairs.size() < 2) continue;
+      Partner q;
+      q.panel = panel;
+      q.member_peak.assign(S, 0.0f);
+      bool ok = true;
+      for (const auto& [t, k] : pairs) {
+        const PairEvidence& e = evidence[k];
+        const bool partner_is_a = e.panel_a == panel;
+        const BoundaryEvidence& side = partner_is_a ? e.a : e.b;
+        const BoundaryEvidence& member = partner_is_a ? e.b : e.a;
+        if (q.peak.empty()) {
+          q.peak.assign(side.prob.size(), 0.0f);
+          q.pos = &side.position_cm;
+        }
+        if (side.prob.size() != q.peak.size() || member.prob.size() != S) {
+          ok = false;
+          break;
+        }
+        for (size_t i = 0; i < side.prob.size(); ++i) q.peak[i] = std::max(q.peak[i], side.prob[i]);
+        for (size_t i = 0; i < S; ++i) q.member_peak[i] = std::max(q.member_peak[i], member.prob[i]);
+      }
+      if (!ok || q.peak.empty()) continue;
+      const double partner_cm = boundaries[static_cast<size_t>(panel)].length();
+      const double spacing = partner_cm / static_cast<double>(q.peak.size());
+      q.run = longest(runs_above(q.peak, threshold, spacing, min_run_cm));
+      q.member_run = longest(runs_above(q.member_peak, threshold, member_spacing, min_run_cm));
+      if (q.run.count == 0 || q.member_run.count == 0) continue;
+      q.run = grow_to_corners(q.run, q.peak, *q.pos, partner_cm, corners_of(panel), kMaxGrow, kCornerCm);
+      // The run the partner lights on the members is neither of their ring sides.
+      const size_t m = mid_of(q.member_run);
+      if (inside(ring.sides[0][0], m) || inside(ring.sides[0][1], m)) continue;
+      q.length_cm = static_cast<double>(q.run.count) * spacing;
+      double none = 1;
+      for (int member : ring.members) none *= 1 - connectivity[static_cast<size_t>(panel)][static_cast<size_t>(member)];
+      q.any = 1 - none;
+      partners.push_back(std::move(q));
+    }
+    // Rows: partners lighting the same member run.
+    std::sort(partners.begin(), partners.end(),
+              [](const Partner& x, const Partner& y) { return x.length_cm > y.length_cm; });
+    std::vector<std::vector<size_t>> rows;
+    for (size_t j = 0; j < partners.size(); ++j) {
+      bool placed = false;
+      for (auto& row : rows) {
+        const SampleRun& w = partners[row[0]].member_run;
+        const SampleRun& v = partners[j].member_run;
+        if (2 * run_overlap(v, w, S) >= std::min(v.count, w.count)) {
+          row.push_back(j);
+          placed = true;
+          break;
+        }
+      }
+      if (!placed) rows.push_back({j});
+    }
+
+    std::set<size_t> drop;
+    std::vector<PairEvidence> added;
+    for (const auto& row : rows) {
+      const size_t J = row.size();
+      if (J > 6) continue;
+      std::vector<float> member_row(S, 0.0f);
+      for (size_t j : row)
+        for (size_t i = 0; i < S; ++i) member_row[i] = std::max(member_row[i], partners[j].member_peak[i]);
+      SampleRun w = longest(runs_above(member_row, threshold, member_spacing, min_run_cm));
+      if (w.count == 0) continue;
+      w = grow_to_corners(w, member_row, *member_pos[0], member_cm, corners_of(ring.members[0]), kMaxGrow, kCornerCm);
+      const double ell = static_cast<double>(w.count) * member_spacing;
+      double total_partner = 0;
+      for (size_t j : row) total_partner += partners[j].length_cm;
+      const double scale = total_partner / (static_cast<double>(N) * ell);
+      if (scale > max_length_ratio || scale < 1 / max_length_ratio) continue;
+      // Along the partners' loops the members come in ring order, or reversed when the member run
+      // ends at the corner of the member's second side (which meets the next member's first).
+      const size_t w_end = (w.first + w.count - 1) % S;
+      auto ahead = [&](const SampleRun& r) { return (mid_of(r) + S - w_end) % S; };
+      const bool reversed = ahead(ring.sides[0][1]) < ahead(ring.sides[0][0]);
+      std::vector<size_t> order(N);
+      for (size_t t = 0; t < N; ++t) order[t] = reversed ? (N - t) % N : t;
+      // The partners' cyclic order: the one whose run ends are best linked by the partners' pairs.
+      auto end_reading = [&](const Partner& q, int other, bool at_end) {
+        const double L = boundaries[static_cast<size_t>(q.panel)].length();
+        const size_t P = q.pos->size();
+        const size_t i_end = at_end ? (q.run.first + q.run.count - 1) % P : q.run.first;
+        const double at = (*q.pos)[i_end];
+        for (const PairEvidence& e : evidence) {
+          if (!((e.panel_a == q.panel && e.panel_b == other) || (e.panel_b == q.panel && e.panel_a == other))) continue;
+          const BoundaryEvidence& side = e.panel_a == q.panel ? e.a : e.b;
+          if (side.prob.size() != P) return 0.0;
+          double best = 0;
+          for (size_t i = 0; i < P; ++i) {
+            double d = std::abs(side.position_cm[i] - at);
+            d = std::min(d, L - d);
+            if (d <= link_cm) best = std::max(best, static_cast<double>(side.prob[i]));
+          }
+          return best * e.pair_probability;
+        }
+        return 0.0;
+      };
+      std::vector<size_t> cyc(row.begin(), row.end());
+      if (J >= 3) {
+        std::vector<size_t> best_order = cyc;
+        double best_score = -1;
+        std::sort(cyc.begin() + 1, cyc.end());
+        do {
+          double score = 0;
+          for (size_t j = 0; j < J; ++j) {
+            const Partner& x = partners[cyc[j]];
+            const Partner& y = partners[cyc[(j + 1) % J]];
+            score += end_reading(x, y.panel, true) + end_reading(y, x.panel, false);
+          }
+          if (score > best_score) {
+            best_score = score;
+            best_order = cyc;
+          }
+        } while (std::next_permutation(cyc.begin() + 1, cyc.end()));
+        cyc = best_order;
+      }
+      // Lay both end to end on one path, the members' scaled to the partners' length.
+      double start = 0;
+      int pairs_made = 0;
+      std::vector<PairEvidence> made;
+      for (size_t j : cyc) {
+        const Partner& q = partners[j];
+        const double L = boundaries[static_cast<size_t>(q.panel)].length();
+        const double lo = start, hi = start + q.length_cm;
+        start = hi;
+        const double partner_spacing = L / static_cast<double>(q.pos->size());
+        for (size_t t = 0; t < N; ++t) {
+          const size_t member = order[t];
+          const double m_lo = static_cast<double>(t) * ell * scale, m_hi = m_lo + ell * scale;
+          if (std::min(hi, m_hi) - std::max(lo, m_lo) < min_run_cm) continue;
+          BoundaryEvidence ps, ms;
+          ps.position_cm = *q.pos;
+          ps.prob.assign(q.pos->size(), 0.0f);
+          ms.position_cm = *member_pos[member];
+          ms.prob.assign(S, 0.0f);
+          size_t on_p = 0, on_m = 0;
+          for (size_t c = 0; c < q.run.count; ++c) {
+            const size_t i = (q.run.first + c) % q.pos->size();
+            const double x = lo + along_run(*q.pos, q.run.first, i, L) + 0.5 * partner_spacing;
+            if (x >= m_lo && x < m_hi) {
+              ps.prob[i] = q.peak[i];
+              ++on_p;
+            }
+          }
+          // The member's run is sewn running opposite to the partner's: its end meets the path first.
+          for (size_t c = 0; c < w.count; ++c) {
+            const size_t i = (w.first + c) % S;
+            const double o = along_run(*member_pos[member], w.first, i, member_cm) + 0.5 * member_spacing;
+            const double x = m_lo + (ell - o) * scale;
+            if (x >= lo && x < hi) {
+              ms.prob[i] = member_row[i];
+              ++on_m;
+            }
+          }
+          if (on_p == 0 || on_m == 0) continue;
+          PairEvidence e;
+          const int pm = ring.members[member];
+          e.panel_a = std::min(q.panel, pm);
+          e.panel_b = std::max(q.panel, pm);
+          e.a = q.panel < pm ? std::move(ps) : std::move(ms);
+          e.b = q.panel < pm ? std::move(ms) : std::move(ps);
+          e.pair_probability = q.any;
+          made.push_back(std::move(e));
+          ++pairs_made;
+        }
+      }
+      if (pairs_made == 0) continue;
+      for (size_t j : row)
+        for (const auto& [t, k] : by_partner[partners[j].panel]) drop.insert(k);
+      for (auto& e : made) added.push_back(std::move(e));
+      ++shared;
+    }
+    if (drop.empty()) continue;
+    std::vector<PairEvidence> kept;
+    for (size_t k = 0; k < evidence.size(); ++k)
+      if (!drop.count(k)) kept.push_back(std::move(evidence[k]));
+    for (auto& e : added) kept.push_back(std::move(e));
+    evidence = std::move(kept);
+  }
+  return shared;
 }
 
 std::vector<std::vector<double>> real_vertices(const std::vector<raster::CanonicalBoundary>& panels, double turn_deg) {
@@ -477,6 +779,10 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
         if (qx == qy || !twins(qx, qy)) continue;
         const std::vector<float>&rx = reading(ex, p), &ry = reading(ey, p);
         SEAMNET_CHECK(rx.size() == ry.size(), "evidence of one panel read at different samples");
+        const bool cw_p = boundaries[static_cast<size_t>(p)].is_clockwise();
+        const bool cw_x = boundaries[static_cast<size_t>(qx)].is_clockwise();
+        const bool cw_y = boundaries[static_cast<size_t>(qy)].is_clockwise();
+        const bool by_loop = o.by_loop_direction && cw_x != cw_y;
         size_t on_x = 0, on_y = 0, both = 0;
         for (size_t k = 0; k < rx.size(); ++k) {
           on_x += rx[k] >= 0.5f;
@@ -485,6 +791,10 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
         }
         const size_t smaller = std::min(on_x, on_y);
         if (smaller == 0 || static_cast<double>(both) < o.min_overlap * static_cast<double>(smaller)) continue;
+        if (by_loop) {  // decided before any length comparison
+          competitions.push_back({cw_x == cw_p ? x : y, cw_x == cw_p ? y : x, 2.0});
+          continue;
+        }
         const double mx = score(x), my = score(y);
         if (mx < 0 || my < 0 || std::min(mx, my) > o.exact || std::abs(mx - my) < o.margin) continue;
         competitions.push_back({mx > my ? y : x, mx > my ? x : y, std::abs(mx - my)});
@@ -509,7 +819,8 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
 }
 
 int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
-                           const std::vector<std::vector<double>>& connectivity, int max_members, double link_probability) {
+                           const std::vector<std::vector<double>>& connectivity, int max_members, double link_probability,
+                           const std::vector<bool>& clockwise) {
   const int n = static_cast<int>(group.size());
   std::map<int, std::vector<int>> members;
   for (int i = 0; i < n; ++i) members[group[static_cast<size_t>(i)]].push_back(i);
@@ -551,13 +862,25 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
   std::map<int, std::vector<bool>> taken;  // per copy
   std::vector<bool> removed(evidence.size(), false);
   int count = 0;
+  auto copy_of = [&](size_t k, int g) {
+    return group[static_cast<size_t>(evidence[k].panel_a)] == g ? evidence[k].panel_a : evidence[k].panel_b;
+  };
   for (const Item& it : items) {
+    // With loop directions: the copies whose loop runs as the partner's are tried first.
+    std::vector<size_t> order(it.pairs.size());
+    std::iota(order.begin(), order.end(), size_t{0});
+    if (clockwise.size() == static_cast<size_t>(n)) {
+      const bool cw = clockwise[static_cast<size_t>(it.partner)];
+      std::stable_partition(order.begin(), order.end(), [&](size_t m) {
+        return clockwise[static_cast<size_t>(copy_of(it.pairs[m], it.group))] == cw;
+      });
+    }
     size_t best = 0;
     double best_overlap = 2.0;
-    for (size_t m = 0; m < it.pairs.size(); ++m) {
+    for (size_t m : order) {
       const size_t k = it.pairs[m];
       if (removed[k]) continue;
-      const int copy = group[static_cast<size_t>(evidence[k].panel_a)] == it.group ? evidence[k].panel_a : evidence[k].panel_b;
+      const int copy = copy_of(k, it.group);
       const std::vector<float>& r = copy_side(k, it.group);
       auto& t = taken[copy];
       if (t.empty()) t.assign(r.size(), false);
@@ -793,7 +1116,7 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
     }
   }
   if (halved.split_count == 0) {
-    Prediction out = predict_as_given(turned, nullptr);
+    Prediction out = predict_as_given(turned, nullptr, /*cad=*/true);
     out.turn_deg = turn_deg;
     return out;
   }
@@ -817,7 +1140,7 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
       forced_confidence[w] = std::max(forced_confidence[w], (row[front] + row[back]).item<double>());
     }
   }
-  const Prediction h = predict_as_given(halved.pattern, hints.labels.empty() ? nullptr : &hints);
+  const Prediction h = predict_as_given(halved.pattern, hints.labels.empty() ? nullptr : &hints, /*cad=*/true);
   // Back on the input's panels: a piece takes the label of its surer half, a pair the highest
   // probability of its halves' pairs.
   Prediction out;
@@ -871,7 +1194,7 @@ nn::TopologyOutput Predictor::stage1(const raster::GarmentInput& in1) const {
   return topology_->forward(images1, desc1, pairs1);
 }
 
-Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle) const {
+Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle, bool cad) const {
   torch::NoGradGuard no_grad;
   Prediction out;
   out.connectivity_threshold = threshold_;
@@ -1015,30 +1338,43 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     }
     evidence.push_back(std::move(e));
   }
+  // GarmentCode's loop directions (fronts counter-clockwise, backs drawn mirrored) decide between
+  // copies and twins that differ only in them; not for CAD or SVG input.
+  const bool loops = !cad && pattern.garmentcode_loops;
+  std::vector<bool> clockwise;
+  if (loops && options_.copies_by_loop_direction)
+    for (const Boundary& b : boundaries) clockwise.push_back(b.is_clockwise());
   if (options_.group_candidates)
-    assign_interchangeable(evidence, interchangeable, options_.reconstruct.threshold, out.connectivity,
-                           max_copies,
-                           options_.group_link_probability);
-  if (options_.ring_interchangeable)
-    ring_interchangeable(evidence, interchangeable, boundaries, out.connectivity,
-                         options_.reconstruct.threshold, options_.reconstruct.min_segment_cm, options_.ring_min_members);
+    assign_interchangeable(evidence, interchangeable, options_.reconstruct.threshold, out.connectivity, max_copies,
+                           options_.group_link_probability, clockwise);
+  // The outline's own junctions: stage 2's canonical boundaries unless they were resampled.
+  std::vector<raster::CanonicalBoundary> canon;
+  if (seam_input_.canon.resample_spacing_cm > 0) {
+    raster::CanonOptions plain = seam_input_.canon;
+    plain.resample_spacing_cm = 0;
+    canon = raster::canonicalise(pattern, plain);
+  } else {
+    for (const auto& panel : in2.panels) canon.push_back(panel.boundary);
+  }
+  if (options_.ring_interchangeable) {
+    std::vector<InterchangeableRing> rings;
+    ring_interchangeable(evidence, interchangeable, boundaries, out.connectivity, options_.reconstruct.threshold,
+                         options_.reconstruct.min_segment_cm, options_.ring_min_members, &rings);
+    if (options_.ring_partners && !rings.empty())
+      share_ring_partners(evidence, rings, boundaries, out.connectivity,
+                          real_vertices(canon, options_.reconstruct.corner_turn_deg), options_.reconstruct.threshold,
+                          options_.reconstruct.min_segment_cm);
+  }
   if (options_.resolve_twins) {
     std::vector<double> perimeter, area;
     for (const auto& panel : in2.panels) {
       perimeter.push_back(panel.raster.descriptors.perimeter_cm);
       area.push_back(panel.raster.descriptors.area_cm2);
     }
-    // The outline's own junctions: stage 2's canonical boundaries unless they were resampled.
-    std::vector<raster::CanonicalBoundary> canon;
-    if (seam_input_.canon.resample_spacing_cm > 0) {
-      raster::CanonOptions plain = seam_input_.canon;
-      plain.resample_spacing_cm = 0;
-      canon = raster::canonicalise(pattern, plain);
-    } else {
-      for (const auto& panel : in2.panels) canon.push_back(panel.boundary);
-    }
+    TwinOptions twins = options_.twins;
+    twins.by_loop_direction &= loops;
     resolve_twin_claims(evidence, perimeter, area, real_vertices(canon, options_.twins.vertex_turn_deg), pattern,
-                        boundaries, options_.reconstruct, options_.twins);
+                        boundaries, options_.reconstruct, twins);
   }
   if (options_.exclusive_samples && options_.consistent_rounds > 0)
     keep_consistent_per_sample(evidence, static_cast<int>(n), options_.reconstruct.threshold,

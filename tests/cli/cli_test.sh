@@ -151,6 +151,9 @@ if has_command train; then
   check eval-oracle-anonymised 0 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/m.json" --anonymise 3
   grep "point correspondence" "$TMP/out" | cmp -s - "$TMP/plain.txt" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL eval-oracle-anonymised: scores differ from the file order's"; }
+  check eval-json 0 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/m.json" --json "$TMP/ev.json"
+  grep -q '"garments_interchangeable"' "$TMP/ev.json" && grep -q '"garments"' "$TMP/ev.json" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL eval-json: per-garment scores missing"; }
   check eval-anonymise-negative 105 "$BIN" eval stitches --data "$DATA/gc" --oracle --anonymise -1
   echo '{"format":"seamnet-cluster-matcher","version":1,"mean":[0]}' >"$TMP/badm.json"
   check eval-bad-matcher 1 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/badm.json"
@@ -171,6 +174,9 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   check predict-no-ring 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nr.json" --no-ring -j 1
   cmp -s "$TMP/pred.json" "$TMP/pred_nr.json" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-ring: output differs without identical panels"; }
+  check predict-no-ring-partners 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nrp.json" --no-ring-partners -j 1
+  cmp -s "$TMP/pred.json" "$TMP/pred_nrp.json" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL predict-no-ring-partners: output differs without a ring"; }
   check predict-no-group-candidates 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ng.json" --no-group-candidates -j 1
   cmp -s "$TMP/pred.json" "$TMP/pred_ng.json" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-group-candidates: output differs without identical panels"; }

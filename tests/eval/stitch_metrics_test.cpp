@@ -159,6 +159,83 @@ TEST(StitchMetrics, MovingTheSecondSideToAnOppositeLoopFlipsOnlyTheDirection) {
   EXPECT_DOUBLE_EQ(s.point_f1, 1.0);
 }
 
+// A ring of six equal gores (10 × 30, ccw from the bottom left: bottom [0, 10), right [10, 40), top
+// [40, 50), left [50, 80)) on a waistband (60 × 5, bottom [0, 60)): gore i's right side to gore
+// i + 1's left, gore i's top to the band's [10 i, 10 i + 10).
+struct GoreRing {
+  Pattern p;
+  std::vector<Boundary> bs;
+  std::vector<Seam> gt;
+  static constexpr int kGores = 6;
+  GoreRing() {
+    for (int i = 0; i < kGores; ++i) p.panels.push_back(rect("g" + std::to_string(i), 0, 0, 10, 30));
+    p.panels.push_back(rect("band", 0, 40, 60, 5));
+    bs = make_boundaries(p);
+    for (int i = 0; i < kGores; ++i) {
+      Seam side;
+      side.panel_a = i;
+      side.panel_b = (i + 1) % kGores;
+      side.a = {10, 30};
+      side.b = {50, 30};
+      gt.push_back(side);
+      Seam top;
+      top.panel_a = i;
+      top.panel_b = kGores;
+      top.a = {40, 10};
+      top.b = {10.0 * i, 10};
+      gt.push_back(top);
+    }
+  }
+  // The truth with gore i called perm[i].
+  std::vector<Seam> renamed(const std::vector<int>& perm, bool tops = true) const {
+    std::vector<Seam> out;
+    for (Seam s : gt) {
+      if (!tops && s.panel_b == kGores) continue;
+      s.panel_a = perm[static_cast<size_t>(s.panel_a)];
+      if (s.panel_b < kGores) s.panel_b = perm[static_cast<size_t>(s.panel_b)];
+      out.push_back(s);
+    }
+    return out;
+  }
+};
+
+TEST(StitchMetrics, RingsOfEqualGoresAreFoundUnderAnyNaming) {
+  // Turning a ring takes many swaps that each help nothing on their own; the starts (votes from
+  // the band, every turn and reflection of the ring) find the naming.
+  GoreRing r;
+  const auto canon = raster::canonicalise(r.p);
+  const auto group = raster::congruent_panels(canon);
+  ASSERT_EQ(group[0], group[5]);
+  ASSERT_NE(group[0], group[6]);
+  const std::vector<std::vector<int>> namings = {
+      {3, 5, 0, 2, 4, 1, 6}, {1, 2, 3, 4, 5, 0, 6}, {5, 4, 3, 2, 1, 0, 6}, {2, 0, 4, 1, 5, 3, 6}};
+  for (const auto& perm : namings)
+    for (bool tops : {true, false}) {
+      const std::vector<Seam> pred = r.renamed(perm, tops);
+      const std::vector<Seam> truth = tops ? r.gt : r.renamed({0, 1, 2, 3, 4, 5, 6}, false);
+      std::vector<int> back;
+      const StitchScores s =
+          score(evaluate_stitches_interchangeable(r.bs, canon, group, truth, pred, {}, &back));
+      EXPECT_DOUBLE_EQ(s.point_f1, 1.0) << perm[0] << perm[1] << perm[2] << " tops " << tops;
+      if (tops)  // with the band the naming is unique: the inverse of perm
+        for (int i = 0; i < GoreRing::kGores; ++i) EXPECT_EQ(back[static_cast<size_t>(perm[static_cast<size_t>(i)])], i);
+    }
+}
+
+TEST(StitchMetrics, RenamingStartsVoteByOutsidePanels) {
+  GoreRing r;
+  const auto group = raster::congruent_panels(raster::canonicalise(r.p));
+  const std::vector<int> perm = {2, 0, 4, 1, 5, 3, 6};
+  const auto starts = renaming_starts(r.bs, group, r.gt, r.renamed(perm));
+  ASSERT_FALSE(starts.empty());
+  for (int i = 0; i < GoreRing::kGores; ++i) EXPECT_EQ(starts[0][static_cast<size_t>(perm[static_cast<size_t>(i)])], i);
+  EXPECT_EQ(starts.size(), 1u + 2u * GoreRing::kGores);  // votes, then 6 turns × 2 directions
+  // Without a cycle (one side seam missing) there are only the votes.
+  std::vector<Seam> broken = r.renamed(perm);
+  broken.erase(broken.begin());
+  EXPECT_EQ(renaming_starts(r.bs, group, r.gt, broken).size(), 1u);
+}
+
 TEST(StitchMetrics, DifferentShapesAreNotInterchangeable) {
   Pattern p;
   p.panels = {rect("A", 0, 0, 10, 10), rect("B", 0, 0, 10, 10.5), rect("C", 30, 30, 10, 10, true)};

@@ -125,6 +125,7 @@ TEST(DxfRead, QuantityTwoGivesAMirroredPair) {
   Pattern p = read_dxf(kData + "graded_metric.dxf");
   const Panel &a = panel(p, "SLEEVE"), &b = panel(p, "SLEEVE_mirror");
   EXPECT_NEAR(b.signed_area(), 1000.0, 1e-9);  // same shape, the other way round
+  EXPECT_FALSE(p.garmentcode_loops);  // so loop directions say nothing of front and back
   ASSERT_EQ(a.vertices.size(), b.vertices.size());
   for (size_t i = 0; i < a.vertices.size(); ++i) {  // x ↦ 30 − x (bounding box 0..30 cm)
     EXPECT_NEAR(b.vertices[i].x(), 30.0 - a.vertices[i].x(), 1e-12);

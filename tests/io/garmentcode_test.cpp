@@ -49,6 +49,7 @@ void expect_same_geometry(const Pattern& a, const Pattern& b, double tol) {
 TEST(GarmentCode, ReadsCurrentDialectWithEveryCurveKind) {
   Pattern p = read_garmentcode(kData + "/gc/two_panels.json");
   EXPECT_EQ(p.dialect, Dialect::kGarmentCode);
+  EXPECT_TRUE(p.garmentcode_loops);
   ASSERT_EQ(p.panels.size(), 2u);
   const Panel& front = p.panels[0];
   EXPECT_EQ(front.name, "front");

@@ -64,6 +64,7 @@ TEST(SvgRead, PatternInMillimetres) {
   EXPECT_NEAR(p.units_in_meter, 1000, 1e-9);
   EXPECT_EQ(p.extra["properties"]["source_format"], "SVG");
   EXPECT_TRUE(p.stitches.empty());
+  EXPECT_FALSE(p.garmentcode_loops);  // loops run as drawn
   // Clockwise on screen stays clockwise in the Y-up panel: negative areas.
   EXPECT_NEAR(panel(p, "front").signed_area(), -150.0, 1e-9);                                // 10 x 15 cm
   EXPECT_NEAR(panel(p, "sleeve").signed_area(), -(48.0 + 0.6 * 8.0 * 3.0), 1e-9);           // rect + cubic hem

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "nn/nn_test_util.h"
@@ -335,6 +336,24 @@ TEST(AssignInterchangeable, EachPartnerGetsItsOwnCopy) {
   EXPECT_EQ(single.size(), 2u);
 }
 
+TEST(AssignInterchangeable, LoopDirectionsPickTheCopy) {
+  // The same two halves and four cuffs with loop directions: half 0 and cuffs 3, 5 clockwise (as
+  // GarmentCode draws back pieces), half 1 and cuffs 2, 4 counter-clockwise. Each half (equal
+  // claims: half 0 first) takes the first free cuff drawn its own way.
+  auto ev = cuff_claims(2, 4, false);
+  const std::vector<int> group = {0, 1, 2, 2, 2, 2};
+  const std::vector<bool> clockwise = {true, false, false, true, false, true};
+  EXPECT_EQ(assign_interchangeable(ev, group, 0.2, {}, 0, 0.5, clockwise), 6);
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_TRUE(has_pair(ev, 0, 3));  // the first clockwise cuff, not cuff 2
+  EXPECT_TRUE(has_pair(ev, 1, 2));
+  // Without directions: the first copies, as before.
+  auto plain = cuff_claims(2, 4, false);
+  EXPECT_EQ(assign_interchangeable(plain, group, 0.2, {}, 0, 0.5, {}), 6);
+  EXPECT_TRUE(has_pair(plain, 0, 2));
+  EXPECT_TRUE(has_pair(plain, 1, 3));
+}
+
 TEST(AssignInterchangeable, CopiesFormTubesWhereTheirPartnersAreLinked) {
   // Two sleeves of two halves each (0–1 and 2–3 sewn: p 0.9), four equal cuffs (4–7) that all claim
   // each other's sides. Each half gets a cuff, and only the cuffs of one sleeve stay paired.
@@ -452,6 +471,87 @@ TEST(RingInterchangeable, LeavesSmallGroupsAndOtherShapesAlone) {
   }
 }
 
+// Five gores of ring_case with a waistband (50 × 5, loop of 110 cm: bottom [0, 50), right [50, 55),
+// top [55, 105), left [105, 110)) in place of the other piece: every gore–band pair reads 0.5 on
+// the gore's top [41, 49] and on the band's bottom, lit only on [band_from, band_to] (the seam net
+// cannot tell which gore takes which part).
+RingCase band_case(int band_from, int band_to) {
+  namespace tp = testing_patterns;
+  RingCase c = ring_case(5);
+  c.pattern.panels.back() = tp::rect("band", 0, 40, 50, 5);
+  c.boundaries = make_boundaries(c.pattern);
+  c.evidence.pop_back();
+  for (int g = 0; g < 5; ++g) {
+    PairEvidence e;
+    e.panel_a = g, e.panel_b = 5, e.pair_probability = 0.3;
+    std::vector<float> top(80, 0.0f), bottom(110, 0.0f);
+    for (int x = 41; x <= 49; ++x) top[static_cast<size_t>(x)] = 0.5f;
+    for (int x = band_from; x <= band_to; ++x) bottom[static_cast<size_t>(x)] = 0.5f;
+    e.a = reading(top);
+    e.b = reading(bottom);
+    c.evidence.push_back(e);
+  }
+  return c;
+}
+
+TEST(ShareRingPartners, TheBandIsSharedOutAlongTheRing) {
+  RingCase c = band_case(10, 40);
+  std::vector<InterchangeableRing> rings;
+  ASSERT_EQ(ring_interchangeable(c.evidence, c.group, c.boundaries, c.connectivity, 0.2, 2.0, 5, &rings), 1);
+  ASSERT_EQ(rings.size(), 1u);
+  EXPECT_EQ(rings[0].members, (std::vector<int>{0, 1, 2, 3, 4}));
+  const auto corners = real_vertices(raster::canonicalise(c.pattern), 20.0);
+  ASSERT_EQ(share_ring_partners(c.evidence, rings, c.boundaries, c.connectivity, corners, 0.2, 2.0), 1);
+  // Gore g's right side meets gore g + 1's left; its top runs right to left, the band's bottom left
+  // to right: along the band the gores come 0, 1, …, 4, each on a fifth of the whole bottom edge
+  // (grown from the lit [10, 40] to the corners 0 and 50).
+  int band_pairs = 0;
+  std::vector<int> covered(110, 0);
+  for (const PairEvidence& e : c.evidence) {
+    if (e.panel_b != 5) continue;
+    ++band_pairs;
+    EXPECT_NEAR(e.pair_probability, 1 - std::pow(0.7, 5), 1e-9);
+    int lo = 200, hi = -1;
+    for (int x = 0; x < 110; ++x)
+      if (e.b.prob[static_cast<size_t>(x)] > 0) {
+        lo = std::min(lo, x), hi = std::max(hi, x);
+        ++covered[static_cast<size_t>(x)];
+      }
+    EXPECT_NEAR(0.5 * (lo + hi), 10 * e.panel_a + 5, 1.5) << "gore " << e.panel_a;
+    for (int x = 41; x <= 49; ++x) EXPECT_GT(e.a.prob[static_cast<size_t>(x)], 0) << "gore " << e.panel_a;
+  }
+  EXPECT_EQ(band_pairs, 5);
+  for (int x = 0; x <= 50; ++x) EXPECT_EQ(covered[static_cast<size_t>(x)], 1) << x;
+  for (int x = 51; x < 110; ++x) EXPECT_EQ(covered[static_cast<size_t>(x)], 0) << x;
+  // Reconstruction sews each gore's top to its own stretch of the band.
+  const ReconstructResult rec = reconstruct_seams(c.pattern, c.boundaries, c.evidence, PredictorOptions().reconstruct);
+  std::set<int> on_band;
+  for (const Seam& s : rec.seams)
+    if (s.panel_b == 5) {
+      on_band.insert(s.panel_a);
+      EXPECT_NEAR(s.b.start_cm, 10 * s.panel_a, 2.0);
+      EXPECT_NEAR(s.b.length_cm, 10, 3.0);
+      EXPECT_TRUE(s.reversed);
+    }
+  EXPECT_EQ(on_band.size(), 5u);
+}
+
+TEST(ShareRingPartners, LeavesPartnersWhoseLengthDoesNotMatch) {
+  // The band lit on [20, 24] only: grown by at most its own length it stays far shorter than the
+  // gores' tops together, so sharing would misplace every gore.
+  RingCase c = band_case(20, 24);
+  std::vector<InterchangeableRing> rings;
+  ASSERT_EQ(ring_interchangeable(c.evidence, c.group, c.boundaries, c.connectivity, 0.2, 2.0, 5, &rings), 1);
+  const auto before = c.evidence;
+  EXPECT_EQ(share_ring_partners(c.evidence, rings, c.boundaries, c.connectivity,
+                                real_vertices(raster::canonicalise(c.pattern), 20.0), 0.2, 2.0),
+            0);
+  ASSERT_EQ(c.evidence.size(), before.size());
+  for (size_t k = 0; k < before.size(); ++k) EXPECT_EQ(c.evidence[k].b.prob, before[k].b.prob);
+  // No rings, nothing to share.
+  EXPECT_EQ(share_ring_partners(c.evidence, {}, c.boundaries, c.connectivity, {}, 0.2, 2.0), 0);
+}
+
 // Twin claims. P (20 × 30) has its bottom edge [0, 20] claimed by two pairs: with Q1 (20 × 10), whose
 // top edge [30, 50] is 20 cm long, and with Q2, whose top edge is `q2_width` long. Both readings are
 // sampled every ½ cm and read 0.9 on the claimed stretch.
@@ -518,6 +618,33 @@ TEST(ResolveTwinClaims, DropsTheTwinWhoseSidesDisagreeInLength) {
   EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro), 1);
   ASSERT_EQ(c.evidence.size(), 1u);
   EXPECT_EQ(c.evidence[0].panel_b, 1);
+}
+
+TEST(ResolveTwinClaims, TwinsDrawnFromOppositeFacesAreDecidedByLoopDirection) {
+  // Q1 redrawn clockwise (GarmentCode's back pieces): equal lengths cannot decide, the loop can —
+  // P runs counter-clockwise, so Q2 (counter-clockwise) keeps the claim.
+  const ReconstructOptions ro = PredictorOptions().reconstruct;
+  TwinCase c = twin_case(20.0);
+  c.pattern.panels[1] = testing_patterns::rect("q1", 0, 0, 20, 10, /*clockwise=*/true);
+  c.boundaries = make_boundaries(c.pattern);
+  ASSERT_TRUE(c.boundaries[1].is_clockwise());
+  ASSERT_FALSE(c.boundaries[2].is_clockwise());
+  TwinCase by_length = c;
+  TwinOptions off;
+  off.by_loop_direction = false;
+  EXPECT_EQ(resolve_twin_claims(by_length.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro, off), 0);
+  EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro), 1);
+  ASSERT_EQ(c.evidence.size(), 1u);
+  EXPECT_EQ(c.evidence[0].panel_b, 2);
+  // Loop direction comes before length: Q2 0.6 cm longer still wins.
+  TwinCase longer = twin_case(20.6);
+  longer.pattern.panels[1] = testing_patterns::rect("q1", 0, 0, 20, 10, /*clockwise=*/true);
+  longer.boundaries = make_boundaries(longer.pattern);
+  EXPECT_EQ(resolve_twin_claims(longer.evidence, longer.perimeter, longer.area, longer.vertices, longer.pattern,
+                                longer.boundaries, ro),
+            1);
+  ASSERT_EQ(longer.evidence.size(), 1u);
+  EXPECT_EQ(longer.evidence[0].panel_b, 2);
 }
 
 TEST(ResolveTwinClaims, LeavesUndecidableAndUnrelatedClaimsAlone) {

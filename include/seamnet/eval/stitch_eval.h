@@ -29,6 +29,7 @@ struct StitchEvalResult {
   int patterns = 0;
   std::vector<std::pair<std::string, std::string>> failures;  ///< file, message
   std::vector<std::pair<std::string, double>> per_garment_f1;  ///< file, point F1
+  std::vector<std::pair<std::string, double>> per_garment_f1_interchangeable;  ///< file, point F1 up to interchangeable panels
 };
 
 struct StitchEvalOptions {

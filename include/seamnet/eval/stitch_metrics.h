@@ -77,12 +77,22 @@ StitchCounts evaluate_stitches(const std::vector<Boundary>& boundaries, const st
 std::vector<Seam> permute_seams(const std::vector<Seam>& seams, const std::vector<int>& perm,
                                 const std::vector<raster::CanonicalBoundary>& canonical);
 
+/// Renamings of congruent panels to start the search of evaluate_stitches_interchangeable from:
+/// (1) by votes: predicted member m to the member of its group that the truth sews where the
+/// prediction sews m to panels outside the group (overlap in cm, greedily, largest first; the rest
+/// keep their names where free); (2) for every group whose in-group seams form one cycle through
+/// all members in both the prediction and the truth (a ring of gores), each turn and reflection of
+/// the predicted cycle onto the true one, on top of (1).
+std::vector<std::vector<int>> renaming_starts(const std::vector<Boundary>& boundaries, const std::vector<int>& group,
+                                              const std::vector<Seam>& truth, const std::vector<Seam>& predicted);
+
 /// evaluate_stitches up to interchangeable panels. Congruent panels (`group`, as from
 /// congruent_panels) are the same piece of fabric: which of two identical cuffs the file sews to
 /// the left sleeve, or which of twelve equal gores to which, is not in the pattern. This scores
 /// the predicted seams under the renaming of congruent panels that agrees best with the ground
 /// truth (right point samples, recall + precision side): hill climbing over swaps within each
-/// group (groups of up to 24 panels), from the identity, until no swap helps. `perm_out` (optional)
+/// group (groups of up to 24 panels), from the best of the identity and renaming_starts, until no
+/// swap helps. `perm_out` (optional)
 /// receives the renaming. With no group of two or more it is evaluate_stitches.
 StitchCounts evaluate_stitches_interchangeable(const std::vector<Boundary>& boundaries,
                                                const std::vector<raster::CanonicalBoundary>& canonical,

@@ -17,6 +17,7 @@
 /// Nothing but the panels' geometry is read: names, stitches, labels and placement of the input
 /// never reach the networks (build_garment_input enforces it).
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,14 @@ struct TwinOptions {
   double vertex_turn_deg = 3.0;
   double min_end_shift_cm = 1.5;
   double max_end_shift_cm = 5.0;
+  /// Twins whose stored loops run opposite ways (one drawn as seen from the other face: GarmentCode
+  /// draws back pieces mirrored, so a sleeve's front half runs counter-clockwise and its back half,
+  /// otherwise the same outline to a few millimetres, clockwise) are decided by the loop direction
+  /// instead of by length: the claim goes to the twin whose loop runs the way the claimed panel's
+  /// does. In the gcd corpus 99 % of the length of torso–sleeve seams joins panels of one loop
+  /// direction (other seams: half and half). Used only for patterns read from GarmentCode JSON
+  /// (Pattern::garmentcode_loops): DXF and SVG loops run as the file draws them.
+  bool by_loop_direction = true;
 };
 
 /// How the predictor prepares a pattern for the networks. GarmentCode panels (the training data)
@@ -129,6 +138,12 @@ struct PredictorOptions {
   /// names one of the equally right rings (docs/RESULTS.md "Session 9").
   bool ring_interchangeable = true;
   int ring_min_members = 5;  ///< 4 rings cuffs that are two tubes of two
+  /// The panels sewn along a ring's tops or hems (waistband, torsos, flounce) share the members
+  /// out (share_ring_partners) instead of each member claiming the partner's whole edge. gcd val,
+  /// anonymised: up to interchangeable panels point F1 0.8443 → 0.8465, connectivity F1 0.851 →
+  /// 0.865, success 0.362 → 0.377; strict point F1 0.7666 → 0.7647, as for rings
+  /// (docs/RESULTS.md "Session 11").
+  bool ring_partners = true;
   /// Before exclusive samples, a stretch that two twin partners claim goes to the pair whose sides
   /// have equal lengths (resolve_twin_claims). Measured in docs/RESULTS.md ("Session 7: twin claims
   /// decided by length").
@@ -146,6 +161,10 @@ struct PredictorOptions {
   /// file's copy only by chance (docs/RESULTS.md "Session 10").
   bool group_candidates = true;
   double group_link_probability = 0.7;  ///< 0.3 / 0.5 / 0.9 within 0.001
+  /// Copies are given to partners whose loops run the same way first (assign_interchangeable's
+  /// `clockwise`); GarmentCode JSON input only (Pattern::garmentcode_loops), as
+  /// TwinOptions::by_loop_direction.
+  bool copies_by_loop_direction = true;
   /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
   /// to CAD exports that come as dense polylines).
   double resample_cm = 0;
@@ -205,6 +224,23 @@ void keep_strongest_per_sample(std::vector<PairEvidence>& evidence, int panel_co
 int keep_consistent_per_sample(std::vector<PairEvidence>& evidence, int panel_count, double threshold,
                                double keep_fraction = 0.5, int max_rounds = 5);
 
+/// A run of boundary samples, cyclic: [first, first + count) modulo the sample count.
+struct SampleRun {
+  size_t first = 0, count = 0;
+};
+
+/// The runs of samples with prob ≥ threshold at least min_run_cm long (samples spacing_cm apart),
+/// in boundary order from the first sample off; none when every sample is on.
+std::vector<SampleRun> runs_above(const std::vector<float>& prob, double threshold, double spacing_cm,
+                                  double min_run_cm);
+
+/// A ring made by ring_interchangeable: its members in ring order (member i's second side is sewn
+/// to member i + 1's first) and each member's two sides.
+struct InterchangeableRing {
+  std::vector<int> members;
+  std::vector<std::array<SampleRun, 2>> sides;
+};
+
 /// Identical panels sewn among themselves. The seam net cannot break the symmetry of interchangeable
 /// panels (raster::interchangeable_panels: identical inputs): for the twelve equal gores of a skirt
 /// every gore–gore map is the same blur over both side edges, at a low value, and stage 1 spreads
@@ -220,7 +256,35 @@ int keep_consistent_per_sample(std::vector<PairEvidence>& evidence, int panel_co
 /// chance of the ring's share of links), at least c itself. Returns the number of rings made.
 int ring_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group,
                          const std::vector<Boundary>& boundaries, const std::vector<std::vector<double>>& connectivity,
-                         double threshold, double min_run_cm, int min_members = 5);
+                         double threshold, double min_run_cm, int min_members = 5,
+                         std::vector<InterchangeableRing>* rings = nullptr);
+
+/// The panels sewn along a ring's other edges: the waistband (or the two torso halves, front and
+/// back) on the gores' tops, a flounce on their hems. Every member's map for such a partner P is
+/// the same (the members are identical), so P's whole waist is claimed by each member, and
+/// exclusive samples give it to one of them. `corners`: per panel, the stored-loop positions of its
+/// corners (real_vertices); the runs below grow to the corners just outside their ends (by at
+/// most their own length), as the seam net lights a waistband's edge only partly. Per ring: the outside panels with evidence on at
+/// least two members are grouped into rows by the member run they light (the longest run of the
+/// members' strongest reading for that partner; one row per run: tops, hems); a row is shared out
+/// when its partners' runs (the longest run of each partner's strongest reading over the members)
+/// have a total length within a factor max_length_ratio of the members' total (GarmentCode's waists
+/// match; a larger mismatch means a partner the maps light only partly or not at all, and sharing
+/// then misplaces every member: gcd val, ratio 3 against 1.6, docs/RESULTS.md "Session 11"). The members, in ring order or
+/// its reverse (whichever keeps the sewn sides running opposite along the stored loops: the ring's
+/// member i meets member i + 1 at the corner its run ends in, so along the partners' loops the
+/// members come in the order their runs' ends point to), and the partners, in the cyclic order
+/// whose run ends are best linked by the partners' own pairs (tried exhaustively, at most 6
+/// partners), are laid end to end, scaled to the same length, and each (partner, member) pair keeps
+/// the stretch of both runs that falls on the other: pairs that share nothing are removed, missing
+/// ones added. Values are the strongest readings over the members (partner side) and over the
+/// row's partners (member side); the pairs' probability is the chance that the partner connects to
+/// any member, 1 − Π(1 − c). Which member takes which stretch is, as the ring, one of the equally
+/// right choices. Returns the number of rows shared out.
+int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<InterchangeableRing>& rings,
+                        const std::vector<Boundary>& boundaries, const std::vector<std::vector<double>>& connectivity,
+                        const std::vector<std::vector<double>>& corners, double threshold, double min_run_cm,
+                        double max_length_ratio = 1.6, double link_cm = 3.0);
 
 /// Mirror twins: a sleeve's front and back halves (or a left and a right piece) have nearly the
 /// same outline, and the seam net cannot tell which of the two an armhole belongs to: both pairs
@@ -252,10 +316,13 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
 /// only where the copies' partners are linked — the same panel, a pair with probability ≥
 /// link_probability, or copies already kept so (a second pass) — once a copy has such a link: the
 /// cuffs of one sleeve's two halves form a tube, not the cuffs of two sleeves. Which copy is which
-/// is not in the pattern. Returns the number of pairs removed.
+/// is not in the outlines; with `clockwise` (per panel, its stored loop's direction; empty: not
+/// used) the copies whose loop runs as the partner's are tried first — GarmentCode draws a sleeve's
+/// back half and its cuff mirrored, clockwise, and sews a cuff to the half drawn the same way.
+/// Returns the number of pairs removed.
 int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
                            const std::vector<std::vector<double>>& connectivity = {}, int max_members = 0,
-                           double link_probability = 0.5);
+                           double link_probability = 0.5, const std::vector<bool>& clockwise = {});
 
 /// Per panel, the stored-loop positions of the canonical boundary's junctions (raster/canonical.h:
 /// the vertices an edge was merely split at are merged away, as a real CAD export has none) where
@@ -297,7 +364,9 @@ class Predictor {
   raster::GarmentInputOptions topology_input_, seam_input_;
   nn::TopologyOutput stage1(const raster::GarmentInput& in) const;
   /// The pipeline on the geometry as given (no turn, no halves).
-  Prediction predict_as_given(const Pattern& pattern, const OracleHints* oracle) const;
+  /// `cad`: the pattern came through the grain path (CAD input): twins are not decided by loop
+  /// direction (neither are they for patterns without Pattern::garmentcode_loops).
+  Prediction predict_as_given(const Pattern& pattern, const OracleHints* oracle, bool cad = false) const;
   /// Turned CAD input: halves where they apply, results on the input's panels.
   Prediction predict_turned(const Pattern& input, double turn_deg) const;
   double threshold_ = 0.5;
