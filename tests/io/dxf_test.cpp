@@ -13,6 +13,7 @@
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
 #include "seamnet/io/dxf.h"
+#include "seamnet/io/garmentcode.h"
 #include "seamnet/io/load.h"
 
 namespace seamnet {
@@ -126,6 +127,8 @@ TEST(DxfRead, QuantityTwoGivesAMirroredPair) {
   const Panel &a = panel(p, "SLEEVE"), &b = panel(p, "SLEEVE_mirror");
   EXPECT_NEAR(b.signed_area(), 1000.0, 1e-9);  // same shape, the other way round
   EXPECT_FALSE(p.garmentcode_loops);  // so loop directions say nothing of front and back
+  // Nor once converted to GarmentCode JSON: the properties name the source format.
+  EXPECT_FALSE(parse_garmentcode(to_garmentcode_json(p).dump(), "converted.json").garmentcode_loops);
   ASSERT_EQ(a.vertices.size(), b.vertices.size());
   for (size_t i = 0; i < a.vertices.size(); ++i) {  // x ↦ 30 − x (bounding box 0..30 cm)
     EXPECT_NEAR(b.vertices[i].x(), 30.0 - a.vertices[i].x(), 1e-12);

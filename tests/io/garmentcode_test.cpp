@@ -81,6 +81,7 @@ TEST(GarmentCode, ReadsCurrentDialectWithEveryCurveKind) {
 TEST(GarmentCode, Reads2021DialectInThirdsOfCm) {
   Pattern p = read_garmentcode(kData + "/gc/skirt_2021.json");
   EXPECT_EQ(p.dialect, Dialect::kPattern2021);
+  EXPECT_FALSE(p.garmentcode_loops);  // the 2021 templates mix loop directions
   EXPECT_DOUBLE_EQ(p.units_in_meter, 300);
   const Panel& front = p.panels[0];
   // 60 units of 1/300 m = 20 cm.

@@ -6,14 +6,25 @@ Usage:
   python3 sleeve_swaps.py IN_DIR OUT_DIR
 
 For every ground-truth pair (torso panel, sleeve half) — panels named *torso* and *sleeve* (not
-*cuff*) — it looks at the sleeve halves the prediction sews that torso to: the true half ("right"),
-the same sleeve's other half ("front/back swapped"), the other sleeve's half of the same side
-("left/right swapped"), another one, or none.
+*cuff*) — sewn along at least MIN_CM (chords of the stitched edges; GarmentCode often sews the
+last centimetre of a front armhole to the back half, and those short pieces are left out) it looks
+at the sleeve halves the prediction sews that torso to: the true half ("right"), the same sleeve's
+other half ("front/back swapped"), the other sleeve's half of the same side ("left/right
+swapped"), another one, or none.
 """
 import collections
 import json
+import math
 import os
 import sys
+
+MIN_CM = 3.0
+
+
+def chord(panel, edge):
+    v = panel["vertices"]
+    a, b = panel["edges"][edge]["endpoints"][:2]
+    return math.dist(v[a], v[b])
 
 
 def main(in_dir, out_dir):
@@ -26,7 +37,10 @@ def main(in_dir, out_dir):
             continue
         gt = json.load(open(os.path.join(in_dir, f)))["pattern"]
         pred = json.load(open(out))["seamnet"]
-        truth = {tuple(sorted((s[0]["panel"], s[1]["panel"]))) for s in gt["stitches"]}
+        sewn_cm = collections.Counter()
+        for s in gt["stitches"]:
+            sewn_cm[tuple(sorted((s[0]["panel"], s[1]["panel"])))] += chord(gt["panels"][s[0]["panel"]], s[0]["edge"])
+        truth = {k for k, v in sewn_cm.items() if v >= MIN_CM}
         got = {tuple(sorted((s["a"]["panel"], s["b"]["panel"]))) for s in pred["seams"]}
         torsos = [n for n in gt["panels"] if "torso" in n]
         halves = [n for n in gt["panels"] if "sleeve" in n and "cuff" not in n]

@@ -85,8 +85,10 @@ struct Pattern {
   Dialect dialect = Dialect::kGarmentCode;
   double units_in_meter = 100;   ///< units of the source file; geometry here is always cm
   /// Loop directions follow GarmentCode's drawing: front pieces counter-clockwise, back pieces
-  /// drawn mirrored, clockwise (GarmentCode JSON). False for DXF and SVG input, whose loops run
-  /// as the file draws them (a mirrored DXF copy the other way).
+  /// drawn mirrored, clockwise (GarmentCode JSON of the current dialect). False for DXF and SVG
+  /// input, whose loops run as the file draws them (a mirrored DXF copy the other way), for JSON
+  /// converted from them (properties.source_format DXF-… or SVG) and for the 2021 dialect (its
+  /// templates mix directions: left and right trouser pieces run opposite ways).
   bool garmentcode_loops = true;
   Json extra = Json::object();   ///< the rest of the source document (parameters, properties …)
   std::vector<std::string> warnings;  ///< problems found while reading that did not stop it

@@ -52,7 +52,9 @@ struct TwinOptions {
   /// instead of by length: the claim goes to the twin whose loop runs the way the claimed panel's
   /// does. In the gcd corpus 99 % of the length of torso–sleeve seams joins panels of one loop
   /// direction (other seams: half and half). Used only for patterns read from GarmentCode JSON
-  /// (Pattern::garmentcode_loops): DXF and SVG loops run as the file draws them.
+  /// (Pattern::garmentcode_loops): DXF and SVG loops run as the file draws them. gcd val,
+  /// anonymised: point F1 0.7647 → 0.7956, up to interchangeable panels 0.8465 → 0.8769; torso–
+  /// sleeve pairs given to the other half 159 → 11 of 410 (docs/RESULTS.md "Session 11").
   bool by_loop_direction = true;
 };
 
@@ -163,7 +165,8 @@ struct PredictorOptions {
   double group_link_probability = 0.7;  ///< 0.3 / 0.5 / 0.9 within 0.001
   /// Copies are given to partners whose loops run the same way first (assign_interchangeable's
   /// `clockwise`); GarmentCode JSON input only (Pattern::garmentcode_loops), as
-  /// TwinOptions::by_loop_direction.
+  /// TwinOptions::by_loop_direction. gcd val, anonymised, on top of it: point F1 0.7956 → 0.8159,
+  /// up to interchangeable panels 0.8769 → 0.9040.
   bool copies_by_loop_direction = true;
   /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
   /// to CAD exports that come as dense polylines).
