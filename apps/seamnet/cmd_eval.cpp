@@ -139,7 +139,7 @@ void register_eval(CLI::App& app) {
       ->capture_default_str();
   st->add_flag("--no-twins", a->no_twins, "leave claims of twin partners to exclusive samples (ablation)");
   st->add_flag("--no-loop-direction", a->no_loop_direction,
-               "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding between twins and copies (ablation)");
+               "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding between twins, copies and front/back labels (ablation)");
   st->add_flag("--mirror-average", po.mirror_average, "average both networks' readings with those of the mirror image");
   st->add_option("--consistent-rounds", po.consistent_rounds, "exclusive samples keep a pair's two sides consistent, in up to N rounds (0: per panel)")->capture_default_str();
   st->add_option("--consistent-keep", po.consistent_keep_fraction, "consistent exclusive samples: share of a side's claim a pair must keep")->capture_default_str();
@@ -180,6 +180,7 @@ void register_eval(CLI::App& app) {
       po.resolve_twins = !a->no_twins;
       po.twins.by_loop_direction = !a->no_loop_direction;
       po.copies_by_loop_direction = !a->no_loop_direction;
+      po.labels_by_loop_direction = !a->no_loop_direction;
       po.ring_interchangeable = !a->no_ring;
       po.ring_partners = !a->no_ring_partners;
       po.group_candidates = !a->no_groups;

@@ -112,7 +112,7 @@ void register_predict(CLI::App& app) {
   cmd->add_option("--threshold", a->threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
   cmd->add_flag("--no-twins", a->no_twins, "leave claims of twin partners to exclusive samples (ablation)");
   cmd->add_flag("--no-loop-direction", a->no_loop_direction,
-               "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding between twins and copies (ablation)");
+               "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding between twins, copies and front/back labels (ablation)");
   cmd->add_option("--orientation", a->orientation,
                   "grain: turn the pattern so grain lines (DXF) stand vertical, the way stage 1 is surer of; "
                   "as-read: never turn")
@@ -171,6 +171,7 @@ void register_predict(CLI::App& app) {
     po.resolve_twins = !a->no_twins;
     po.twins.by_loop_direction = !a->no_loop_direction;
     po.copies_by_loop_direction = !a->no_loop_direction;
+    po.labels_by_loop_direction = !a->no_loop_direction;
     po.orientation = a->orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
     po.split_halves = !a->no_halves;
     po.ring_interchangeable = !a->no_ring;

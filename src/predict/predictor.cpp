@@ -1194,6 +1194,26 @@ nn::TopologyOutput Predictor::stage1(const raster::GarmentInput& in1) const {
   return topology_->forward(images1, desc1, pairs1);
 }
 
+torch::Tensor front_back_by_loop_direction(const torch::Tensor& probs, const Pattern& pattern) {
+  SEAMNET_CHECK(probs.dim() == 2 && probs.size(0) == static_cast<int64_t>(pattern.panels.size()) &&
+                    probs.size(1) == kNumLabels,
+                "front_back_by_loop_direction: " << probs.sizes() << " for " << pattern.panels.size() << " panels");
+  using L = PanelLabel;
+  static const std::array<std::pair<L, L>, 3> kPairs{{{L::kFrontBodice, L::kBackBodice},
+                                                      {L::kLeftFrontPants, L::kLeftBackPants},
+                                                      {L::kRightFrontPants, L::kRightBackPants}}};
+  torch::Tensor out = probs.clone();
+  for (int64_t i = 0; i < out.size(0); ++i) {
+    const bool cw = pattern.panels[static_cast<size_t>(i)].signed_area() < 0;
+    for (const auto& [front, back] : kPairs) {
+      const int64_t to = static_cast<int64_t>(cw ? back : front), from = static_cast<int64_t>(cw ? front : back);
+      out[i][to] += out[i][from];
+      out[i][from] = 0.0f;
+    }
+  }
+  return out;
+}
+
 Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle, bool cad) const {
   torch::NoGradGuard no_grad;
   Prediction out;
@@ -1219,6 +1239,11 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     label_probs = 0.5 * (label_probs + swap_left_right(torch::softmax(tm.label_logits, 1)));
     conn = 0.5 * (conn + torch::sigmoid(tm.conn_logits));
   }
+  // GarmentCode's loop directions (fronts counter-clockwise, backs drawn mirrored) decide between
+  // copies and twins that differ only in them, and between a front and a back label; not for CAD
+  // or SVG input.
+  const bool loops = !cad && pattern.garmentcode_loops;
+  if (loops && options_.labels_by_loop_direction) label_probs = front_back_by_loop_direction(label_probs, pattern);
   out.connectivity.assign(static_cast<size_t>(n), std::vector<double>(static_cast<size_t>(n), 0.0));
   // Labels: interchangeable panels (identical inputs, e.g. the two cuffs) are decided together.
   const torch::Tensor lp = label_probs.contiguous();
@@ -1338,9 +1363,6 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     }
     evidence.push_back(std::move(e));
   }
-  // GarmentCode's loop directions (fronts counter-clockwise, backs drawn mirrored) decide between
-  // copies and twins that differ only in them; not for CAD or SVG input.
-  const bool loops = !cad && pattern.garmentcode_loops;
   std::vector<bool> clockwise;
   if (loops && options_.copies_by_loop_direction)
     for (const Boundary& b : boundaries) clockwise.push_back(b.is_clockwise());

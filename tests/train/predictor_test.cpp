@@ -336,6 +336,35 @@ TEST(AssignInterchangeable, EachPartnerGetsItsOwnCopy) {
   EXPECT_EQ(single.size(), 2u);
 }
 
+TEST(FrontBackByLoopDirection, MergesFrontAndBackIntoTheLabelTheLoopNames) {
+  namespace tp = testing_patterns;
+  Pattern p;
+  p.panels = {tp::rect("a", 0, 0, 10, 10), tp::rect("b", 0, 0, 10, 10, /*clockwise=*/true)};
+  torch::Tensor probs = torch::zeros({2, kNumLabels});
+  for (int i = 0; i < 2; ++i) {
+    probs[i][static_cast<int>(PanelLabel::kFrontBodice)] = 0.3f;
+    probs[i][static_cast<int>(PanelLabel::kBackBodice)] = 0.5f;
+    probs[i][static_cast<int>(PanelLabel::kLeftBackPants)] = 0.1f;
+    probs[i][static_cast<int>(PanelLabel::kFrontSkirt)] = 0.1f;
+  }
+  const torch::Tensor out = front_back_by_loop_direction(probs, p);
+  auto at = [&](int i, PanelLabel l) { return out[i][static_cast<int>(l)].item<float>(); };
+  // Counter-clockwise: a front piece.
+  EXPECT_NEAR(at(0, PanelLabel::kFrontBodice), 0.8f, 1e-6);
+  EXPECT_EQ(at(0, PanelLabel::kBackBodice), 0.0f);
+  EXPECT_NEAR(at(0, PanelLabel::kLeftFrontPants), 0.1f, 1e-6);
+  EXPECT_EQ(at(0, PanelLabel::kLeftBackPants), 0.0f);
+  // Clockwise: a back piece.
+  EXPECT_NEAR(at(1, PanelLabel::kBackBodice), 0.8f, 1e-6);
+  EXPECT_EQ(at(1, PanelLabel::kFrontBodice), 0.0f);
+  EXPECT_NEAR(at(1, PanelLabel::kLeftBackPants), 0.1f, 1e-6);
+  // Skirts untouched; rows still sum to 1; the input unchanged.
+  EXPECT_NEAR(at(1, PanelLabel::kFrontSkirt), 0.1f, 1e-6);
+  EXPECT_NEAR(out.sum(1)[1].item<float>(), 1.0f, 1e-6);
+  EXPECT_NEAR(probs[0][static_cast<int>(PanelLabel::kBackBodice)].item<float>(), 0.5f, 1e-6);
+  EXPECT_THROW(front_back_by_loop_direction(torch::zeros({3, kNumLabels}), p), Error);
+}
+
 TEST(AssignInterchangeable, LoopDirectionsPickTheCopy) {
   // The same two halves and four cuffs with loop directions: half 0 and cuffs 3, 5 clockwise (as
   // GarmentCode draws back pieces), half 1 and cuffs 2, 4 counter-clockwise. Each half (equal

@@ -168,6 +168,11 @@ struct PredictorOptions {
   /// TwinOptions::by_loop_direction. gcd val, anonymised, on top of it: point F1 0.7956 → 0.8159,
   /// up to interchangeable panels 0.8769 → 0.9040.
   bool copies_by_loop_direction = true;
+  /// Stage 1's front and back probabilities of a bodice or trouser piece are merged into the label
+  /// its loop direction names (GarmentCode: fronts counter-clockwise, backs clockwise; in the gcd
+  /// corpus without exception for torsos and trouser pieces); GarmentCode JSON input only. gcd val,
+  /// anonymised, on top of the other loop steps: point F1 0.8159 → 0.8184 (gc-mean 0.7926 → 0.7979).
+  bool labels_by_loop_direction = true;
   /// > 0: resample the boundaries into straight pieces of this length before rasterising (robustness
   /// to CAD exports that come as dense polylines).
   double resample_cm = 0;
@@ -231,6 +236,13 @@ int keep_consistent_per_sample(std::vector<PairEvidence>& evidence, int panel_co
 struct SampleRun {
   size_t first = 0, count = 0;
 };
+
+/// Stage 1's label probabilities (#N × 12) with each bodice's and trouser piece's front and back
+/// probabilities merged into the one its loop direction names: GarmentCode draws front pieces
+/// counter-clockwise and back pieces mirrored, clockwise (every torso and trouser piece of the gcd
+/// corpus). Skirt panels are left alone (front skirt panels run either way there, gores all one
+/// way). Only meaningful for Pattern::garmentcode_loops.
+torch::Tensor front_back_by_loop_direction(const torch::Tensor& probs, const Pattern& pattern);
 
 /// The runs of samples with prob ≥ threshold at least min_run_cm long (samples spacing_cm apart),
 /// in boundary order from the first sample off; none when every sample is on.
