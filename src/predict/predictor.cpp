@@ -1116,7 +1116,7 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
     }
   }
   if (halved.split_count == 0) {
-    Prediction out = predict_as_given(turned, nullptr, /*cad=*/true);
+    Prediction out = predict_as_given(turned, nullptr);
     out.turn_deg = turn_deg;
     return out;
   }
@@ -1140,7 +1140,7 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
       forced_confidence[w] = std::max(forced_confidence[w], (row[front] + row[back]).item<double>());
     }
   }
-  const Prediction h = predict_as_given(halved.pattern, hints.labels.empty() ? nullptr : &hints, /*cad=*/true);
+  const Prediction h = predict_as_given(halved.pattern, hints.labels.empty() ? nullptr : &hints);
   // Back on the input's panels: a piece takes the label of its surer half, a pair the highest
   // probability of its halves' pairs.
   Prediction out;
@@ -1214,7 +1214,7 @@ torch::Tensor front_back_by_loop_direction(const torch::Tensor& probs, const Pat
   return out;
 }
 
-Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle, bool cad) const {
+Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle) const {
   torch::NoGradGuard no_grad;
   Prediction out;
   out.connectivity_threshold = threshold_;
@@ -1240,9 +1240,9 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     conn = 0.5 * (conn + torch::sigmoid(tm.conn_logits));
   }
   // GarmentCode's loop directions (fronts counter-clockwise, backs drawn mirrored) decide between
-  // copies and twins that differ only in them, and between a front and a back label; not for CAD
-  // or SVG input.
-  const bool loops = !cad && pattern.garmentcode_loops;
+  // copies and twins that differ only in them, and between a front and a back label; not for DXF
+  // or SVG input (their readers clear garmentcode_loops).
+  const bool loops = pattern.garmentcode_loops;
   if (loops && options_.labels_by_loop_direction) label_probs = front_back_by_loop_direction(label_probs, pattern);
   out.connectivity.assign(static_cast<size_t>(n), std::vector<double>(static_cast<size_t>(n), 0.0));
   // Labels: interchangeable panels (identical inputs, e.g. the two cuffs) are decided together.

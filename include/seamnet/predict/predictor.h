@@ -379,9 +379,7 @@ class Predictor {
   raster::GarmentInputOptions topology_input_, seam_input_;
   nn::TopologyOutput stage1(const raster::GarmentInput& in) const;
   /// The pipeline on the geometry as given (no turn, no halves).
-  /// `cad`: the pattern came through the grain path (CAD input): twins are not decided by loop
-  /// direction (neither are they for patterns without Pattern::garmentcode_loops).
-  Prediction predict_as_given(const Pattern& pattern, const OracleHints* oracle, bool cad = false) const;
+  Prediction predict_as_given(const Pattern& pattern, const OracleHints* oracle) const;
   /// Turned CAD input: halves where they apply, results on the input's panels.
   Prediction predict_turned(const Pattern& input, double turn_deg) const;
   double threshold_ = 0.5;
