@@ -613,7 +613,6 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
       }
       // Lay both end to end on one path, the members' scaled to the partners' length.
       double start = 0;
-      int pairs_made = 0;
       std::vector<PairEvidence> made;
       for (size_t j : cyc) {
         const Partner& q = partners[j];
@@ -658,10 +657,9 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
           e.b = q.panel < pm ? std::move(ms) : std::move(ps);
           e.pair_probability = q.any;
           made.push_back(std::move(e));
-          ++pairs_made;
         }
       }
-      if (pairs_made == 0) continue;
+      if (made.empty()) continue;
       for (size_t j : row)
         for (const auto& [t, k] : by_partner[partners[j].panel]) drop.insert(k);
       for (auto& e : made) added.push_back(std::move(e));
