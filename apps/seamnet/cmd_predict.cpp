@@ -48,7 +48,7 @@ struct Args {
   int threads = 2;
   double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
   int max_partners = PredictorOptions().max_partners;
-  bool no_twins = false, no_loop_direction = false, no_halves = false, no_neckline = false, no_ring = false, no_ring_partners = false, no_groups = false;
+  bool no_twins = false, no_loop_direction = false, no_halves = false, no_neckline = false, no_ring = false, no_ring_partners = false, no_ring_tails = false, no_groups = false;
   std::string orientation = "grain";
   LoadOptions load;
 };
@@ -122,6 +122,8 @@ void register_predict(CLI::App& app) {
                 "leave identical panels sewn among themselves (equal gores) unsewn instead of sewing them in a ring");
   cmd->add_flag("--no-ring-partners", a->no_ring_partners,
                 "leave a ring's waistband or flounce sewn to one member instead of shared out along the ring (ablation)");
+  cmd->add_flag("--no-ring-tails", a->no_ring_tails,
+                "GarmentCode JSON: leave out the short tail seams where an armhole meets a sleeve cap off its top (ablation)");
   cmd->add_flag("--no-group-candidates", a->no_groups,
                 "leave pairs with interchangeable copies (equal cuffs) to their own stage-1 probability (ablation)");
   cmd->add_flag("--no-halves", a->no_halves,
@@ -176,6 +178,7 @@ void register_predict(CLI::App& app) {
     po.split_halves = !a->no_halves;
     po.ring_interchangeable = !a->no_ring;
     po.ring_partners = !a->no_ring_partners;
+    po.ring_tails = !a->no_ring_tails;
     po.group_candidates = !a->no_groups;
     po.front_by_neckline = !a->no_neckline;
     po.resample_cm = a->resample_cm;

@@ -95,6 +95,7 @@ void register_train_seam(CLI::App& train) {
                 "w_excl: penalty on maps of one panel that claim the same boundary pixel")->capture_default_str()
       ->check(CLI::Range(0.0, 1000.0));
   t->add_flag("--resume", o->resume, "continue from <out>.ckpt");
+  t->add_flag("--keep-epochs", o->keep_epochs, "also write each fine-tuning epoch's weights to <out stem>.epoch<N>.pt");
   t->add_option("--init", o->init_model, "start from this seam model's weights (fresh optimiser and schedule)")
       ->check(CLI::ExistingFile);
   t->add_option("--stage1-model", o->stage1_model,

@@ -1402,6 +1402,16 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
   else if (options_.exclusive_samples)
     keep_strongest_per_sample(evidence, static_cast<int>(n), options_.exclusive_pair_exponent);
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
+  if (loops && options_.ring_tails) {
+    std::vector<bool> torso(static_cast<size_t>(n)), sleeve(static_cast<size_t>(n));
+    for (size_t i = 0; i < static_cast<size_t>(n); ++i) {
+      const auto label = static_cast<PanelLabel>(out.labels[i]);
+      torso[i] = label == PanelLabel::kFrontBodice || label == PanelLabel::kBackBodice;
+      sleeve[i] = label == PanelLabel::kLeftSleeve || label == PanelLabel::kRightSleeve;
+    }
+    if (split_ring_tails(rec.seams, torso, sleeve, boundaries, options_.ring_tail) > 0)
+      classify_seams(rec.seams, pattern, boundaries);
+  }
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams.
   out.seams = writable_seams(pattern, std::move(rec.seams), out.warnings);

@@ -259,6 +259,12 @@ constexpr const char* kCheckpointFormat = "seamnet.seam_train.checkpoint";
 
 double val_score(const SeamMetrics::Scores& s) { return s.arc_dice - s.overlap_ratio; }
 
+/// "models/seam.pt", 7 -> "models/seam.epoch7.pt".
+std::string epoch_model_path(const std::string& out, int64_t epoch) {
+  fs::path p(out);
+  return (p.parent_path() / (p.stem().string() + ".epoch" + std::to_string(epoch) + p.extension().string())).string();
+}
+
 }  // namespace
 
 SeamTrainResult train_seam(const SeamTrainOptions& o) {
@@ -370,6 +376,9 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
     if (improved) {
       st.best_score = score;
       st.best_epoch = epoch;
+      result.best = v;
+    }
+    if (improved || (o.keep_epochs && !pretrain)) {
       json meta{{"raster", json::parse(raster_options)},
                 {"trained", {{"epoch", epoch},
                              {"pretrain_epochs", o.pretrain_epochs},
@@ -385,8 +394,8 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
                              {"train_garments", train.size()},
                              {"val_garments", val.size()},
                              {"val", seam_scores_json(v)}}}};
-      nn::save_seam_net(net, o.out, meta.dump());
-      result.best = v;
+      if (improved) nn::save_seam_net(net, o.out, meta.dump());
+      if (o.keep_epochs && !pretrain) nn::save_seam_net(net, epoch_model_path(o.out, epoch), meta.dump());
     }
     save_checkpoint(ckpt_path, kCheckpointFormat, nn::seam_net_options_to_json(net->options), *net, opt, st);
     const double epoch_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count();

@@ -26,6 +26,7 @@
 #include "seamnet/nn/topology_net.h"
 #include "seamnet/raster/garment_input.h"
 #include "seamnet/reconstruct/reconstruct.h"
+#include "seamnet/reconstruct/ring_tails.h"
 
 namespace seamnet {
 
@@ -146,6 +147,11 @@ struct PredictorOptions {
   /// 0.865, success 0.362 → 0.377; strict point F1 0.7666 → 0.7647, as for rings
   /// (docs/RESULTS.md "Session 11").
   bool ring_partners = true;
+  /// GarmentCode JSON only (Pattern::garmentcode_loops): the short tail seams where an armhole
+  /// and a sleeve cap are sewn proportionally and the shoulder misses the cap top
+  /// (split_ring_tails, reconstruct/ring_tails.h). Measured in docs/RESULTS.md ("Session 12").
+  bool ring_tails = true;
+  RingTailOptions ring_tail;
   /// Before exclusive samples, a stretch that two twin partners claim goes to the pair whose sides
   /// have equal lengths (resolve_twin_claims). Measured in docs/RESULTS.md ("Session 7: twin claims
   /// decided by length").

@@ -104,6 +104,10 @@ struct SeamTrainOptions {
   /// the whole training set, so that validation, checkpoints and resume points come often on a CPU.
   int64_t epoch_size = 0;
   double max_minutes = 0;
+  /// Also write every fine-tuning epoch's weights to <out stem>.epoch<N>.pt (same metadata as the
+  /// best file), so that epochs can be compared end to end, where the validation score above is
+  /// only a proxy.
+  bool keep_epochs = false;
   bool progress = true;
 };
 

@@ -1,0 +1,41 @@
+#pragma once
+/// Proportional rings: the short "tail" seams where two seams around one opening meet off-corner.
+///
+/// A sleeve cap (front half H1 + back half H2) is sewn into an armhole (front torso T1 + back torso
+/// T2) as one ring: GarmentCode maps the whole armhole onto the whole cap with one gathering ratio
+/// g, so the point where the torsos meet (the shoulder) does not land where the sleeve halves meet
+/// (the cap top). The last δ/g of T1's armhole is then sewn to the first δ of H2's cap, with
+///   g = (|H1| + |H2|) / (|T1| + |T2|),   δ = g·|T1| − |H1|
+/// (gcd val: 116 of 205 armholes have such a tail, 0.3–2.4 cm long, and g is the same on all three
+/// seams to 0.01). Stage 2 cannot see a stretch that short; it sews T1 whole to H1 and H2 whole to
+/// T2, and the pair (T1, H2) goes missing. `split_ring_tails` finds such rings among finished seams
+/// and cuts the tail out.
+
+#include <vector>
+
+#include "seamnet/geometry/boundary.h"
+#include "seamnet/seams/seam.h"
+
+namespace seamnet {
+
+struct RingTailOptions {
+  /// Seam ends this close along a loop meet at a junction (cm).
+  double junction_tol_cm = 1.5;
+  /// Only tails with both sides in this range are cut (cm): shorter is within sampling noise,
+  /// longer is more than GarmentCode's offsets ever give and more likely a wrong prediction.
+  double min_tail_cm = 0.2;
+  double max_tail_cm = 2.5;
+};
+
+/// Finds rings of four panels with seams S1: T1–H1 and S2: T2–H2, T1 ≠ T2 panels of the opening
+/// (`opening[i]`: torsos) and H1 ≠ H2 panels of the insert (`insert[i]`: sleeve halves), that meet at
+/// a junction where a T1–T2 seam and an H1–H2 seam also end, and moves the length mismatch δ above
+/// into a tail seam T1–H2 (or H1–T2 when δ < 0), trimming S1 and S2 at the junction. Where both
+/// ends of a ring are junctions, the tail goes to the one whose H1–H2 seam is longer (GarmentCode:
+/// the cap top, where the over-arm seam ends, not the underarm). Each seam takes part in one ring
+/// at most; trimmed seams get linear knots; tails are appended (call classify_seams after).
+/// Returns the number of tails added.
+int split_ring_tails(std::vector<Seam>& seams, const std::vector<bool>& opening, const std::vector<bool>& insert,
+                     const std::vector<Boundary>& boundaries, const RingTailOptions& options = {});
+
+}  // namespace seamnet

@@ -1,0 +1,131 @@
+#include "seamnet/reconstruct/ring_tails.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace seamnet {
+
+namespace {
+
+double loop_distance(const Boundary& b, double x, double y) {
+  const double d = b.forward_distance(x, y);
+  return std::min(d, b.length() - d);
+}
+
+int side_of(const Seam& s, int panel) { return s.panel_a == panel ? 0 : 1; }
+int panel_of(const Seam& s, int side) { return side == 0 ? s.panel_a : s.panel_b; }
+BoundaryInterval& interval_of(Seam& s, int side) { return side == 0 ? s.a : s.b; }
+const BoundaryInterval& interval_of(const Seam& s, int side) { return side == 0 ? s.a : s.b; }
+
+/// Whether fraction u ∈ {0, 1} of the seam's direction lies at the start of that side's interval.
+bool end_is_interval_start(const Seam& s, int side, int u) {
+  if (side == 0) return u == 0;
+  return s.reversed ? u == 1 : u == 0;
+}
+
+double end_position(const Seam& s, int side, int u, const std::vector<Boundary>& bs) {
+  const BoundaryInterval& iv = interval_of(s, side);
+  return end_is_interval_start(s, side, u) ? iv.start_cm : bs[panel_of(s, side)].wrap(iv.start_cm + iv.length_cm);
+}
+
+/// Cuts `d` off the end of a side at fraction u; returns the cut-off interval and whether the cut
+/// was at the interval's end (so the piece starts at the side's new end).
+BoundaryInterval trim(Seam& s, int side, int u, double d, const Boundary& b, bool* at_interval_end) {
+  BoundaryInterval& iv = interval_of(s, side);
+  BoundaryInterval piece;
+  piece.length_cm = d;
+  *at_interval_end = !end_is_interval_start(s, side, u);
+  if (*at_interval_end) {
+    iv.length_cm -= d;
+    piece.start_cm = b.wrap(iv.start_cm + iv.length_cm);
+  } else {
+    piece.start_cm = iv.start_cm;
+    iv.start_cm = b.wrap(iv.start_cm + d);
+    iv.length_cm -= d;
+  }
+  s.knots = {{0.0, 0.0}, {1.0, 1.0}};
+  return piece;
+}
+
+struct Junction {
+  int u1 = -1, u2 = -1;
+  double insert_seam_cm = -1;  ///< length of the H1–H2 seam that ends there
+};
+
+/// The longest seam between p and q whose u-end touches position x on p and y on q (−1: none).
+double touching_seam(const std::vector<Seam>& seams, int p, int q, double x, double y,
+                     const std::vector<Boundary>& bs, double tol) {
+  double best = -1;
+  for (const Seam& s : seams) {
+    if (!((s.panel_a == p && s.panel_b == q) || (s.panel_a == q && s.panel_b == p))) continue;
+    for (int u = 0; u < 2; ++u)
+      if (loop_distance(bs[p], end_position(s, side_of(s, p), u, bs), x) <= tol &&
+          loop_distance(bs[q], end_position(s, side_of(s, q), u, bs), y) <= tol)
+        best = std::max(best, interval_of(s, side_of(s, p)).length_cm);
+  }
+  return best;
+}
+
+}  // namespace
+
+int split_ring_tails(std::vector<Seam>& seams, const std::vector<bool>& opening, const std::vector<bool>& insert,
+                     const std::vector<Boundary>& boundaries, const RingTailOptions& options) {
+  const size_t original = seams.size();
+  std::vector<bool> used(original, false);
+  std::vector<Seam> tails;
+  const auto is = [](const std::vector<bool>& v, int p) { return p >= 0 && p < static_cast<int>(v.size()) && v[p]; };
+  for (size_t i = 0; i < original; ++i)
+    for (size_t j = 0; j < original; ++j) {
+      if (i == j || used[i] || used[j]) continue;
+      Seam& s1 = seams[i];
+      Seam& s2 = seams[j];
+      if (s1.panel_a == s1.panel_b || s2.panel_a == s2.panel_b) continue;
+      // Roles: S1 = T1–H1, S2 = T2–H2 with T the opening's panels and H the insert's.
+      const int t1s = is(opening, s1.panel_a) && is(insert, s1.panel_b) ? 0
+                      : is(opening, s1.panel_b) && is(insert, s1.panel_a) ? 1 : -1;
+      const int t2s = is(opening, s2.panel_a) && is(insert, s2.panel_b) ? 0
+                      : is(opening, s2.panel_b) && is(insert, s2.panel_a) ? 1 : -1;
+      if (t1s < 0 || t2s < 0) continue;
+      const int t1 = panel_of(s1, t1s), h1 = panel_of(s1, 1 - t1s), t2 = panel_of(s2, t2s), h2 = panel_of(s2, 1 - t2s);
+      if (t1 == t2 || h1 == h2) continue;
+      Junction best;
+      for (int u1 = 0; u1 < 2; ++u1)
+        for (int u2 = 0; u2 < 2; ++u2) {
+          const double tt = touching_seam(seams, t1, t2, end_position(s1, t1s, u1, boundaries),
+                                          end_position(s2, t2s, u2, boundaries), boundaries, options.junction_tol_cm);
+          const double hh = touching_seam(seams, h1, h2, end_position(s1, 1 - t1s, u1, boundaries),
+                                          end_position(s2, 1 - t2s, u2, boundaries), boundaries,
+                                          options.junction_tol_cm);
+          if (tt < 0 || hh < 0) continue;
+          if (hh > best.insert_seam_cm) best = {u1, u2, hh};
+        }
+      if (best.u1 < 0) continue;
+      const double lt1 = interval_of(s1, t1s).length_cm, lh1 = interval_of(s1, 1 - t1s).length_cm;
+      const double lt2 = interval_of(s2, t2s).length_cm, lh2 = interval_of(s2, 1 - t2s).length_cm;
+      const double g = (lh1 + lh2) / std::max(lt1 + lt2, 1e-9);
+      const double delta = g * lt1 - lh1;  // > 0: T1 runs past H1 onto H2; < 0: H1 runs past T1 onto T2
+      // Tail pieces: P on S1's side that overshoots, Q on S2's side that takes it.
+      const int p_side = delta > 0 ? t1s : 1 - t1s, q_side = delta > 0 ? 1 - t2s : t2s;
+      const double dp = delta > 0 ? delta / g : -delta, dq = delta > 0 ? delta : -delta / g;
+      if (std::min(dp, dq) < options.min_tail_cm || std::max(dp, dq) > options.max_tail_cm) continue;
+      if (interval_of(s1, p_side).length_cm - dp < options.min_tail_cm * 4 ||
+          interval_of(s2, q_side).length_cm - dq < options.min_tail_cm * 4)
+        continue;
+      Seam tail;
+      tail.panel_a = panel_of(s1, p_side);
+      tail.panel_b = panel_of(s2, q_side);
+      bool p_at_end = false, q_at_end = false;
+      tail.a = trim(s1, p_side, best.u1, dp, boundaries[tail.panel_a], &p_at_end);
+      tail.b = trim(s2, q_side, best.u2, dq, boundaries[tail.panel_b], &q_at_end);
+      // The tail's inner end on P (S1's new end) meets the junction on Q and the junction on P
+      // meets Q's inner end; a piece cut from an interval's end starts at its inner end.
+      tail.reversed = p_at_end == q_at_end;
+      tail.confidence = std::min(s1.confidence, s2.confidence);
+      tails.push_back(tail);
+      used[i] = used[j] = true;
+    }
+  for (Seam& t : tails) seams.push_back(std::move(t));
+  return static_cast<int>(tails.size());
+}
+
+}  // namespace seamnet
