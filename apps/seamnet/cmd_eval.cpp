@@ -111,7 +111,7 @@ struct StitchArgs {
   std::string data, json_out, split, split_part = "val", models = "models", matcher;
   StitchEvalOptions eval;
   PredictorOptions po;
-  bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false, no_groups = false, inclusive = false, geometric = false;
+  bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false, no_close_junctions = false, no_groups = false, inclusive = false, geometric = false;
   bool oracle_graph = false, oracle_labels = false;
 };
 
@@ -148,6 +148,8 @@ void register_eval(CLI::App& app) {
               "leave the panels along a ring's tops or hems to exclusive samples instead of sharing the members out (ablation)");
   st->add_flag("--no-ring-tails", a->no_ring_tails,
                 "GarmentCode JSON: leave out the short tail seams where an armhole meets a sleeve cap off its top (ablation)");
+  st->add_flag("--no-close-junctions", a->no_close_junctions,
+                "leave band ends (collar, cuff, waistband halves) unsewn where stage 2 found no seam between them (ablation)");
   st->add_option("--ring-min", po.ring_min_members, "rings of identical panels: at least this many")->capture_default_str();
   st->add_flag("--no-group-candidates", a->no_groups,
               "leave pairs with interchangeable copies to their own stage-1 probability (ablation)");
@@ -186,6 +188,7 @@ void register_eval(CLI::App& app) {
       po.ring_interchangeable = !a->no_ring;
       po.ring_partners = !a->no_ring_partners;
     po.ring_tails = !a->no_ring_tails;
+    po.close_junctions = !a->no_close_junctions;
       po.group_candidates = !a->no_groups;
       nn::set_num_threads(1);  // one LibTorch thread per evaluation worker
       predictor = std::make_unique<Predictor>(po);

@@ -48,7 +48,7 @@ struct Args {
   int threads = 2;
   double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
   int max_partners = PredictorOptions().max_partners;
-  bool no_twins = false, no_loop_direction = false, no_halves = false, no_neckline = false, no_ring = false, no_ring_partners = false, no_ring_tails = false, no_groups = false;
+  bool no_twins = false, no_loop_direction = false, no_halves = false, no_neckline = false, no_ring = false, no_ring_partners = false, no_ring_tails = false, no_close_junctions = false, no_groups = false;
   std::string orientation = "grain";
   LoadOptions load;
 };
@@ -124,6 +124,8 @@ void register_predict(CLI::App& app) {
                 "leave a ring's waistband or flounce sewn to one member instead of shared out along the ring (ablation)");
   cmd->add_flag("--no-ring-tails", a->no_ring_tails,
                 "GarmentCode JSON: leave out the short tail seams where an armhole meets a sleeve cap off its top (ablation)");
+  cmd->add_flag("--no-close-junctions", a->no_close_junctions,
+                "leave band ends (collar, cuff, waistband halves) unsewn where stage 2 found no seam between them (ablation)");
   cmd->add_flag("--no-group-candidates", a->no_groups,
                 "leave pairs with interchangeable copies (equal cuffs) to their own stage-1 probability (ablation)");
   cmd->add_flag("--no-halves", a->no_halves,
@@ -179,6 +181,7 @@ void register_predict(CLI::App& app) {
     po.ring_interchangeable = !a->no_ring;
     po.ring_partners = !a->no_ring_partners;
     po.ring_tails = !a->no_ring_tails;
+    po.close_junctions = !a->no_close_junctions;
     po.group_candidates = !a->no_groups;
     po.front_by_neckline = !a->no_neckline;
     po.resample_cm = a->resample_cm;

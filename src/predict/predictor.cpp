@@ -1412,6 +1412,8 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     if (split_ring_tails(rec.seams, torso, sleeve, boundaries, options_.ring_tail) > 0)
       classify_seams(rec.seams, pattern, boundaries);
   }
+  if (options_.close_junctions && close_junctions(rec.seams, boundaries, options_.junction_closure) > 0)
+    classify_seams(rec.seams, pattern, boundaries);
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams.
   out.seams = writable_seams(pattern, std::move(rec.seams), out.warnings);

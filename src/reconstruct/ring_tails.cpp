@@ -128,4 +128,100 @@ int split_ring_tails(std::vector<Seam>& seams, const std::vector<bool>& opening,
   return static_cast<int>(tails.size());
 }
 
+
+namespace {
+
+/// The vertex of b within tol of position s (−1: none).
+int vertex_near(const Boundary& b, double s, double tol) {
+  int best = -1;
+  double best_d = tol;
+  for (int k = 0; k < b.edge_count(); ++k) {
+    const double d = loop_distance(b, b.edge_start(k), s);
+    if (d <= best_d) best = k, best_d = d;
+  }
+  return best;
+}
+
+double sewn_length(const std::vector<Seam>& seams, int panel, const BoundaryInterval& iv, const Boundary& b) {
+  double sewn = 0;
+  for (const Seam& s : seams) {
+    if (s.panel_a == panel) sewn += interval_overlap(iv, s.a, b.length());
+    if (s.panel_b == panel) sewn += interval_overlap(iv, s.b, b.length());
+  }
+  return sewn;
+}
+
+/// The edge of side `side` of seam s that leaves its u-end away from the seam: its interval, and
+/// whether it runs forward from the junction (the junction is the interval's start).
+bool edge_leaving(const Seam& s, int side, int u, const std::vector<Boundary>& bs, double tol, BoundaryInterval* edge,
+                  bool* forward) {
+  const Boundary& b = bs[panel_of(s, side)];
+  const int v = vertex_near(b, end_position(s, side, u, bs), tol);
+  if (v < 0) return false;
+  *forward = !end_is_interval_start(s, side, u);  // the seam lies before the junction: leave forward
+  const int k = *forward ? v : (v + b.edge_count() - 1) % b.edge_count();
+  *edge = {b.edge_start(k), b.edge_length(k)};
+  return true;
+}
+
+}  // namespace
+
+int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                    const JunctionClosureOptions& options) {
+  const size_t original = seams.size();
+  const double tol = options.junction_tol_cm;
+  int added = 0;
+  for (size_t k3 = 0; k3 < original; ++k3) {
+    const Seam s3 = seams[k3];
+    if (s3.panel_a == s3.panel_b) continue;  // (seams grows below: s3 is a copy)
+    const int t1 = s3.panel_a, t2 = s3.panel_b;
+    for (int u3 = 0; u3 < 2; ++u3) {
+      const double j1 = end_position(s3, 0, u3, boundaries), j2 = end_position(s3, 1, u3, boundaries);
+      // S1 on T1 and S2 on T2 that end at the junction, to other panels.
+      for (size_t k1 = 0; k1 < original; ++k1)
+        for (size_t k2 = 0; k2 < original; ++k2) {
+          if (k1 == k3 || k2 == k3 || k1 == k2) continue;
+          const Seam s1 = seams[k1];  // copies: seams grows below
+          const Seam s2 = seams[k2];
+          if ((s1.panel_a != t1 && s1.panel_b != t1) || (s2.panel_a != t2 && s2.panel_b != t2)) continue;
+          if (s1.panel_a == s1.panel_b || s2.panel_a == s2.panel_b) continue;
+          const int t1s = side_of(s1, t1), t2s = side_of(s2, t2);
+          const int h1 = panel_of(s1, 1 - t1s), h2 = panel_of(s2, 1 - t2s);
+          if (h1 == h2 || h1 == t1 || h1 == t2 || h2 == t1 || h2 == t2) continue;
+          for (int u1 = 0; u1 < 2; ++u1)
+            for (int u2 = 0; u2 < 2; ++u2) {
+              if (loop_distance(boundaries[t1], end_position(s1, t1s, u1, boundaries), j1) > tol ||
+                  loop_distance(boundaries[t2], end_position(s2, t2s, u2, boundaries), j2) > tol)
+                continue;
+              const double p1 = end_position(s1, 1 - t1s, u1, boundaries), p2 = end_position(s2, 1 - t2s, u2, boundaries);
+              if (touching_seam(seams, h1, h2, p1, p2, boundaries, tol) >= 0) continue;  // closed already
+              BoundaryInterval e1, e2;
+              bool f1 = false, f2 = false;
+              if (!edge_leaving(s1, 1 - t1s, u1, boundaries, tol, &e1, &f1) ||
+                  !edge_leaving(s2, 1 - t2s, u2, boundaries, tol, &e2, &f2))
+                continue;
+              const double lo = std::min(e1.length_cm, e2.length_cm), hi = std::max(e1.length_cm, e2.length_cm);
+              if (lo <= 0 || (hi / lo > options.max_length_ratio && hi - lo > options.length_tol_cm)) continue;
+              const double band = std::min(interval_of(s1, 1 - t1s).length_cm, interval_of(s2, 1 - t2s).length_cm);
+              if (hi > options.max_edge_share * band) continue;
+              if (sewn_length(seams, h1, e1, boundaries[h1]) > options.max_sewn_share * e1.length_cm ||
+                  sewn_length(seams, h2, e2, boundaries[h2]) > options.max_sewn_share * e2.length_cm)
+                continue;
+              Seam c;
+              c.panel_a = h1;
+              c.panel_b = h2;
+              c.a = e1;
+              c.b = e2;
+              // Junction meets junction: A's start is the junction when it runs forward, and so is B's.
+              c.reversed = f1 != f2;
+              c.confidence = std::min(s1.confidence, s2.confidence);
+              seams.push_back(c);
+              ++added;
+            }
+        }
+    }
+  }
+  return added;
+}
+
 }  // namespace seamnet

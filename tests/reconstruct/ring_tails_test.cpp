@@ -8,6 +8,7 @@
 namespace seamnet {
 namespace {
 
+using testing_patterns::rect;
 using testing_patterns::square;
 
 Seam seam(int pa, double a0, double la, int pb, double b0, double lb, bool reversed) {
@@ -102,6 +103,54 @@ TEST(SplitRingTails, LeavesAlignedRingsAndOtherPanelsAlone) {
   no_overarm.seams.erase(no_overarm.seams.begin() + 3);
   ASSERT_EQ(split_ring_tails(no_overarm.seams, kTorso, kSleeve, no_overarm.boundaries), 1);
   EXPECT_NEAR(no_overarm.seams.back().a.start_cm, 40, 1e-9);  // T1's side-seam end
+}
+
+// close_junctions: two 40 cm squares T1, T2 (front and back torso) sewn along the first 10 cm of
+// their tops (S3, meeting at T1 90 / T2 110, the neckline's shoulder point); a band H1 (collar
+// front) sewn to T1 [90, 110] and H2 (collar back) to T2 [90, 110], both along their bottoms.
+struct Band {
+  Pattern pattern;
+  std::vector<Boundary> boundaries;
+  std::vector<Seam> seams;
+};
+
+Band band(double h1_height, double h2_height) {
+  Band b;
+  b.pattern.panels = {square("t1", 40), square("t2", 40), rect("h1", 0, 0, 20, h1_height),
+                      rect("h2", 0, 0, 20, h2_height)};
+  b.boundaries = make_boundaries(b.pattern);
+  b.seams = {seam(0, 80, 10, 1, 110, 10, true),   // S3: T1 90 (its end) meets T2 110 (its start)
+             seam(0, 90, 20, 2, 0, 20, true),     // S1: T1 90 meets H1's bottom end, vertex 1 (20)
+             seam(1, 90, 20, 3, 0, 20, true)};    // S2: T2 110 meets H2's bottom start, vertex 0
+  return b;
+}
+
+TEST(CloseJunctions, SewsTheBandHalvesWhereTheirPartnersMeet) {
+  Band b = band(5, 5);
+  ASSERT_EQ(close_junctions(b.seams, b.boundaries), 1);
+  ASSERT_EQ(b.seams.size(), 4u);
+  const Seam& c = b.seams.back();
+  EXPECT_EQ(c.panel_a, 2);
+  EXPECT_EQ(c.panel_b, 3);
+  // H1's right edge leaves vertex 1 forward, H2's left edge leaves vertex 0 backward: the two
+  // junction ends (H1 20, H2 50 ≡ 0) meet, so A read forward meets B read backward.
+  EXPECT_NEAR(c.a.start_cm, 20, 1e-9);
+  EXPECT_NEAR(c.a.length_cm, 5, 1e-9);
+  EXPECT_NEAR(c.b.start_cm, 45, 1e-9);
+  EXPECT_NEAR(c.b.length_cm, 5, 1e-9);
+  EXPECT_TRUE(c.reversed);
+  // Run again: closed already, nothing more.
+  EXPECT_EQ(close_junctions(b.seams, b.boundaries), 0);
+}
+
+TEST(CloseJunctions, LeavesUnequalLongOrSewnEdgesOpen) {
+  Band unequal = band(5, 8);
+  EXPECT_EQ(close_junctions(unequal.seams, unequal.boundaries), 0);
+  Band hood = band(40, 40);  // a face opening twice the neckline seam
+  EXPECT_EQ(close_junctions(hood.seams, hood.boundaries), 0);
+  Band sewn = band(5, 5);  // H1's end already sewn elsewhere (to T2, say)
+  sewn.seams.push_back(seam(2, 20, 5, 1, 0, 5, true));
+  EXPECT_EQ(close_junctions(sewn.seams, sewn.boundaries), 0);
 }
 
 }  // namespace

@@ -152,6 +152,11 @@ struct PredictorOptions {
   /// (split_ring_tails, reconstruct/ring_tails.h). Measured in docs/RESULTS.md ("Session 12").
   bool ring_tails = true;
   RingTailOptions ring_tail;
+  /// Band ends closed at junctions (close_junctions, reconstruct/ring_tails.h): collar, cuff and
+  /// waistband halves sewn to each other where the pieces they are sewn to meet. Measured in
+  /// docs/RESULTS.md ("Session 12").
+  bool close_junctions = true;
+  JunctionClosureOptions junction_closure;
   /// Before exclusive samples, a stretch that two twin partners claim goes to the pair whose sides
   /// have equal lengths (resolve_twin_claims). Measured in docs/RESULTS.md ("Session 7: twin claims
   /// decided by length").

@@ -38,4 +38,29 @@ struct RingTailOptions {
 int split_ring_tails(std::vector<Seam>& seams, const std::vector<bool>& opening, const std::vector<bool>& insert,
                      const std::vector<Boundary>& boundaries, const RingTailOptions& options = {});
 
+struct JunctionClosureOptions {
+  /// Seam ends and vertices this close along a loop are one point (cm).
+  double junction_tol_cm = 1.5;
+  /// The two edges must agree in length to this ratio (longer / shorter) …
+  double max_length_ratio = 1.05;
+  /// … or to this many cm.
+  double length_tol_cm = 0.3;
+  /// An edge counts as free when existing seams cover less than this share of it.
+  double max_sewn_share = 0.25;
+  /// Band ends are short: each edge at most this share of the band's seams S1 and S2 (a hood's
+  /// face opening, as long as its neckline or longer, stays open).
+  double max_edge_share = 1.6;
+};
+
+/// Closes bands at their junctions. Where two pieces of an opening (T1, T2: front and back torso,
+/// sleeve halves, skirt front and back) are sewn to each other by a seam S3 whose end is also
+/// where S1: T1–H1 and S2: T2–H2 end, the band's two pieces H1 and H2 (collar halves, cuff
+/// halves, waistband front and back) must be sewn to each other there too: the edge of H1 that
+/// leaves the junction away from S1 is sewn to the edge of H2 that leaves it away from S2, from
+/// the junction on, when both edges are free and equally long. Stage 2 misses most of these short
+/// band ends (gcd val: collar, cuff and waistband halves are the most missed pairs after the
+/// armhole tails). Returns the number of seams added (appended; call classify_seams after).
+int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                    const JunctionClosureOptions& options = {});
+
 }  // namespace seamnet
