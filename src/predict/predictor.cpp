@@ -1138,7 +1138,16 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
       forced_confidence[w] = std::max(forced_confidence[w], (row[front] + row[back]).item<double>());
     }
   }
-  const Prediction h = predict_as_given(halved.pattern, hints.labels.empty() ? nullptr : &hints);
+  // A bodice's two halves meet only along its fold: stage 2 must not sew one half's side seam to
+  // the other's (a back sewn to itself instead of to the front).
+  for (size_t i = 0; i < halved.origin.size(); ++i)
+    for (size_t j = i + 1; j < halved.origin.size(); ++j)
+      if (halved.origin[i].is_half && halved.origin[i].whole == halved.origin[j].whole &&
+          (forced[static_cast<size_t>(halved.origin[i].whole)] == static_cast<int>(PanelLabel::kFrontBodice) ||
+           forced[static_cast<size_t>(halved.origin[i].whole)] == static_cast<int>(PanelLabel::kBackBodice)))
+        hints.excluded_pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
+  const bool any_hint = !hints.labels.empty() || !hints.excluded_pairs.empty();
+  const Prediction h = predict_as_given(halved.pattern, any_hint ? &hints : nullptr);
   // Back on the input's panels: a piece takes the label of its surer half, a pair the highest
   // probability of its halves' pairs.
   Prediction out;
@@ -1296,7 +1305,9 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     for (int b = a + 1; b < n; ++b)
       if (oracle && oracle->use_pairs
               ? std::find(oracle->pairs.begin(), oracle->pairs.end(), std::make_pair(a, b)) != oracle->pairs.end()
-              : pair_p[a][b] >= threshold_ && within_cap(a, b)) {
+              : pair_p[a][b] >= threshold_ && within_cap(a, b) &&
+                    !(oracle && std::find(oracle->excluded_pairs.begin(), oracle->excluded_pairs.end(),
+                                          std::make_pair(a, b)) != oracle->excluded_pairs.end())) {
         ordered.emplace_back(a, b);
         ordered.emplace_back(b, a);
         out.candidate_pairs.emplace_back(a, b);

@@ -368,6 +368,9 @@ struct OracleHints {
   /// When non-empty (#N, values in [0, 12) or −1 = keep the prediction): stage 2 gets these labels
   /// one-hot as its semantics.
   std::vector<int> labels;
+  /// Unordered pairs (a < b) never made candidates (not with use_pairs): the two halves of a CAD
+  /// bodice, which are sewn to each other only along the fold that the whole piece does not have.
+  std::vector<std::pair<int, int>> excluded_pairs;
 };
 
 class Predictor {
