@@ -156,7 +156,14 @@ TEST(SeamTrain, BothPhasesBestModelAndResume) {
 
   o.epochs = 2;
   o.resume = true;
+  o.keep_epochs = true;  // from now on every fine-tuning epoch is written beside the best
   EXPECT_EQ(train_seam(o).epochs_done, 3);
+  EXPECT_FALSE(fs::exists(dir + "/seam.epoch1.pt"));  // pre-training, and before keep_epochs
+  EXPECT_FALSE(fs::exists(dir + "/seam.epoch2.pt"));
+  ASSERT_TRUE(fs::exists(dir + "/seam.epoch3.pt"));
+  std::string epoch_meta;
+  nn::load_seam_net(dir + "/seam.epoch3.pt", &epoch_meta);
+  EXPECT_EQ(nlohmann::json::parse(epoch_meta)["trained"]["epoch"], 3);
   o.epochs = 3;
   o.net.use_gnn(false);
   EXPECT_THROW(train_seam(o), Error);
