@@ -1044,6 +1044,10 @@ bool is_skirt(int label) {
   return label == static_cast<int>(PanelLabel::kFrontSkirt) || label == static_cast<int>(PanelLabel::kBackSkirt);
 }
 
+bool is_bodice(int label) {
+  return label == static_cast<int>(PanelLabel::kFrontBodice) || label == static_cast<int>(PanelLabel::kBackBodice);
+}
+
 }  // namespace
 
 Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) const {
@@ -1143,8 +1147,7 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
   for (size_t i = 0; i < halved.origin.size(); ++i)
     for (size_t j = i + 1; j < halved.origin.size(); ++j)
       if (halved.origin[i].is_half && halved.origin[i].whole == halved.origin[j].whole &&
-          (forced[static_cast<size_t>(halved.origin[i].whole)] == static_cast<int>(PanelLabel::kFrontBodice) ||
-           forced[static_cast<size_t>(halved.origin[i].whole)] == static_cast<int>(PanelLabel::kBackBodice)))
+          is_bodice(forced[static_cast<size_t>(halved.origin[i].whole)]))
         hints.excluded_pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
   const bool any_hint = !hints.labels.empty() || !hints.excluded_pairs.empty();
   const Prediction h = predict_as_given(halved.pattern, any_hint ? &hints : nullptr);
@@ -1413,18 +1416,18 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
   else if (options_.exclusive_samples)
     keep_strongest_per_sample(evidence, static_cast<int>(n), options_.exclusive_pair_exponent);
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
+  int added = 0;
   if (loops && options_.ring_tails) {
     std::vector<bool> torso(static_cast<size_t>(n)), sleeve(static_cast<size_t>(n));
     for (size_t i = 0; i < static_cast<size_t>(n); ++i) {
-      const auto label = static_cast<PanelLabel>(out.labels[i]);
-      torso[i] = label == PanelLabel::kFrontBodice || label == PanelLabel::kBackBodice;
-      sleeve[i] = label == PanelLabel::kLeftSleeve || label == PanelLabel::kRightSleeve;
+      torso[i] = is_bodice(out.labels[i]);
+      sleeve[i] = out.labels[i] == static_cast<int>(PanelLabel::kLeftSleeve) ||
+                  out.labels[i] == static_cast<int>(PanelLabel::kRightSleeve);
     }
-    if (split_ring_tails(rec.seams, torso, sleeve, boundaries, options_.ring_tail) > 0)
-      classify_seams(rec.seams, pattern, boundaries);
+    added += split_ring_tails(rec.seams, torso, sleeve, boundaries, options_.ring_tail);
   }
-  if (options_.close_junctions && close_junctions(rec.seams, boundaries, options_.junction_closure) > 0)
-    classify_seams(rec.seams, pattern, boundaries);
+  if (options_.close_junctions) added += close_junctions(rec.seams, boundaries, options_.junction_closure);
+  if (added > 0) classify_seams(rec.seams, pattern, boundaries);
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams.
   out.seams = writable_seams(pattern, std::move(rec.seams), out.warnings);

@@ -25,7 +25,7 @@ bool end_is_interval_start(const Seam& s, int side, int u) {
 
 double end_position(const Seam& s, int side, int u, const std::vector<Boundary>& bs) {
   const BoundaryInterval& iv = interval_of(s, side);
-  return end_is_interval_start(s, side, u) ? iv.start_cm : bs[panel_of(s, side)].wrap(iv.start_cm + iv.length_cm);
+  return end_is_interval_start(s, side, u) ? iv.start_cm : iv.end_cm(bs[panel_of(s, side)].length());
 }
 
 /// Cuts `d` off the end of a side at fraction u; returns the cut-off interval and whether the cut
@@ -37,7 +37,7 @@ BoundaryInterval trim(Seam& s, int side, int u, double d, const Boundary& b, boo
   *at_interval_end = !end_is_interval_start(s, side, u);
   if (*at_interval_end) {
     iv.length_cm -= d;
-    piece.start_cm = b.wrap(iv.start_cm + iv.length_cm);
+    piece.start_cm = iv.end_cm(b.length());
   } else {
     piece.start_cm = iv.start_cm;
     iv.start_cm = b.wrap(iv.start_cm + d);
