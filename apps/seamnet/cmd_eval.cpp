@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "predictor_flags.h"
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
 #include "seamnet/eval/stitch_eval.h"
@@ -106,12 +107,14 @@ void register_eval_seam(CLI::App& eval) {
 
 }  // namespace
 
-// What `eval stitches` is told: the predictor's settings are bound to `po` directly.
+// What `eval stitches` is told: the predictor's tuning knobs are bound to `po` directly, its
+// switches shared with `seamnet predict` to `flags`.
 struct StitchArgs {
   std::string data, json_out, split, split_part = "val", models = "models", matcher;
   StitchEvalOptions eval;
   PredictorOptions po;
-  bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false, no_close_junctions = false, no_groups = false, inclusive = false, geometric = false;
+  PredictorFlags flags;
+  bool inclusive = false, geometric = false;
   bool oracle_graph = false, oracle_labels = false;
 };
 
@@ -137,36 +140,22 @@ void register_eval(CLI::App& app) {
       ->capture_default_str();
   st->add_option("--map-threshold", po.reconstruct.threshold, "reconstruction: a boundary sample is sewn when its map value reaches this")
       ->capture_default_str();
-  st->add_flag("--no-twins", a->no_twins, "leave claims of twin partners to exclusive samples (ablation)");
-  st->add_flag("--no-loop-direction", a->no_loop_direction,
-               "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding between twins, copies and front/back labels (ablation)");
   st->add_flag("--mirror-average", po.mirror_average, "average both networks' readings with those of the mirror image");
   st->add_option("--consistent-rounds", po.consistent_rounds, "exclusive samples keep a pair's two sides consistent, in up to N rounds (0: per panel)")->capture_default_str();
   st->add_option("--consistent-keep", po.consistent_keep_fraction, "consistent exclusive samples: share of a side's claim a pair must keep")->capture_default_str();
-  st->add_flag("--no-ring", a->no_ring, "leave identical panels sewn among themselves to exclusive samples (ablation)");
-  st->add_flag("--no-ring-partners", a->no_ring_partners,
-              "leave the panels along a ring's tops or hems to exclusive samples instead of sharing the members out (ablation)");
-  st->add_flag("--no-ring-tails", a->no_ring_tails,
-                "GarmentCode JSON: leave out the short tail seams where an armhole meets a sleeve cap off its top (ablation)");
-  st->add_flag("--no-close-junctions", a->no_close_junctions,
-                "leave band ends (collar, cuff, waistband halves) unsewn where stage 2 found no seam between them (ablation)");
   st->add_option("--ring-min", po.ring_min_members, "rings of identical panels: at least this many")->capture_default_str();
-  st->add_flag("--no-group-candidates", a->no_groups,
-              "leave pairs with interchangeable copies to their own stage-1 probability (ablation)");
   st->add_flag("--oracle-graph", a->oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
   st->add_option("--anonymise", a->eval.anonymise_seed,
                  "score each pattern anonymised as held-out runs are: panels shuffled (this seed), names, labels, placement gone")
       ->check(CLI::Range(0, 2000000000));
   st->add_flag("--oracle-labels", a->oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");
-  st->add_option("--max-partners", po.max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
+  add_predictor_flags(*st, a->flags);
   st->add_option("--models", a->models, "folder with topology.pt and seam.pt (without --oracle)")->capture_default_str();
-  st->add_option("--threshold", po.connectivity_threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
   st->add_option("--self-min", po.self_pair_min_confidence, "minimum confidence of a self-pair map (darts)")->capture_default_str();
   st->add_option("--matcher", a->matcher, "learned cluster matcher (default: <models>/matcher.json when it exists)");
   st->add_flag("--geometric-matcher", a->geometric, "match clusters by the geometric cost instead");
   st->add_option("--min-segment-cm", po.reconstruct.min_segment_cm, "reconstruction: drop sewn runs shorter than this")->capture_default_str();
   st->add_flag("--no-exclusive", a->inclusive, "let several maps of a panel claim one boundary sample (ablation)");
-  st->add_option("--resample-cm", po.resample_cm, "resample the boundaries into straight pieces first (robustness)");
   st->callback([a, st]() {
     std::unique_ptr<Predictor> predictor;
     SeamPredictor fn;
@@ -179,17 +168,11 @@ void register_eval(CLI::App& app) {
       opts.oracle_reconstruct.matcher = std::make_shared<ClusterMatcher>(load_cluster_matcher(po.matcher_model));
     if (st->count("--drop-over-gathering")) opts.oracle_reconstruct.drop_over_gathering = po.reconstruct.drop_over_gathering;
     if (st->count("--min-seam-confidence")) opts.oracle_reconstruct.min_seam_confidence = po.reconstruct.min_seam_confidence;
+    if (a->oracle_labels && opts.anonymise_seed >= 0)
+      throw Error("--oracle-labels reads the labels from the panel names, which --anonymise removes: use one of them");
     if (!opts.oracle) {
       po.exclusive_samples = !a->inclusive;
-      po.resolve_twins = !a->no_twins;
-      po.twins.by_loop_direction = !a->no_loop_direction;
-      po.copies_by_loop_direction = !a->no_loop_direction;
-      po.labels_by_loop_direction = !a->no_loop_direction;
-      po.ring_interchangeable = !a->no_ring;
-      po.ring_partners = !a->no_ring_partners;
-    po.ring_tails = !a->no_ring_tails;
-    po.close_junctions = !a->no_close_junctions;
-      po.group_candidates = !a->no_groups;
+      apply_predictor_flags(a->flags, po);
       nn::set_num_threads(1);  // one LibTorch thread per evaluation worker
       predictor = std::make_unique<Predictor>(po);
       const bool og = a->oracle_graph, ol = a->oracle_labels;

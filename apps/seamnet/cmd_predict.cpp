@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "predictor_flags.h"
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
 #include "seamnet/io/load.h"
@@ -46,10 +47,7 @@ struct Args {
   std::string out, models, svg, png;
   bool want_svg = false, want_png = false, quiet = false;
   int threads = 2;
-  double threshold = PredictorOptions().connectivity_threshold, resample_cm = 0;
-  int max_partners = PredictorOptions().max_partners;
-  bool no_twins = false, no_loop_direction = false, no_halves = false, no_neckline = false, no_ring = false, no_ring_partners = false, no_ring_tails = false, no_close_junctions = false, no_groups = false;
-  std::string orientation = "grain";
+  PredictorFlags flags;
   LoadOptions load;
 };
 
@@ -109,31 +107,7 @@ void register_predict(CLI::App& app) {
   cmd->add_option("--svg", a->svg, "SVG preview (one input: its path; batch: flag)")->expected(0, 1);
   cmd->add_option("--png", a->png, "PNG preview (one input: its path; batch: flag)")->expected(0, 1);
   cmd->add_option("--models", a->models, "folder with topology.pt and seam.pt (default: the shipped models)");
-  cmd->add_option("--threshold", a->threshold, "connectivity threshold of the candidate graph (< 0: the model's)")->capture_default_str();
-  cmd->add_flag("--no-twins", a->no_twins, "leave claims of twin partners to exclusive samples (ablation)");
-  cmd->add_flag("--no-loop-direction", a->no_loop_direction,
-               "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding between twins, copies and front/back labels (ablation)");
-  cmd->add_option("--orientation", a->orientation,
-                  "grain: turn the pattern so grain lines (DXF) stand vertical, the way stage 1 is surer of; "
-                  "as-read: never turn")
-      ->check(CLI::IsMember({"grain", "as-read"}))
-      ->capture_default_str();
-  cmd->add_flag("--no-ring", a->no_ring,
-                "leave identical panels sewn among themselves (equal gores) unsewn instead of sewing them in a ring");
-  cmd->add_flag("--no-ring-partners", a->no_ring_partners,
-                "leave a ring's waistband or flounce sewn to one member instead of shared out along the ring (ablation)");
-  cmd->add_flag("--no-ring-tails", a->no_ring_tails,
-                "GarmentCode JSON: leave out the short tail seams where an armhole meets a sleeve cap off its top (ablation)");
-  cmd->add_flag("--no-close-junctions", a->no_close_junctions,
-                "leave band ends (collar, cuff, waistband halves) unsewn where stage 2 found no seam between them (ablation)");
-  cmd->add_flag("--no-group-candidates", a->no_groups,
-                "leave pairs with interchangeable copies (equal cuffs) to their own stage-1 probability (ablation)");
-  cmd->add_flag("--no-halves", a->no_halves,
-                "CAD input: show the networks symmetric pieces whole instead of as two halves (ablation)");
-  cmd->add_flag("--no-neckline-rule", a->no_neckline,
-                "CAD input: leave front and back bodices to stage 1 instead of the deeper neckline (ablation)");
-  cmd->add_option("--max-partners", a->max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")->capture_default_str();
-  cmd->add_option("--resample-cm", a->resample_cm, "resample boundaries into straight pieces of this length first");
+  add_predictor_flags(*cmd, a->flags);
   cmd->add_option("-j,--threads", a->threads, "worker threads")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_option("--format", a->load.format, "input format (json, dxf, svg); default: from the extension");
   cmd->add_option("--size", a->load.size, "DXF: graded size to read (default: the sample size)");
@@ -170,21 +144,7 @@ void register_predict(CLI::App& app) {
     PredictorOptions po;
     const std::string dir = a->models.empty() ? default_models_dir() : a->models;
     po.use_models(dir);
-    po.connectivity_threshold = a->threshold;
-    po.max_partners = a->max_partners;
-    po.resolve_twins = !a->no_twins;
-    po.twins.by_loop_direction = !a->no_loop_direction;
-    po.copies_by_loop_direction = !a->no_loop_direction;
-    po.labels_by_loop_direction = !a->no_loop_direction;
-    po.orientation = a->orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
-    po.split_halves = !a->no_halves;
-    po.ring_interchangeable = !a->no_ring;
-    po.ring_partners = !a->no_ring_partners;
-    po.ring_tails = !a->no_ring_tails;
-    po.close_junctions = !a->no_close_junctions;
-    po.group_candidates = !a->no_groups;
-    po.front_by_neckline = !a->no_neckline;
-    po.resample_cm = a->resample_cm;
+    apply_predictor_flags(a->flags, po);
     const int workers = batch ? std::min<int>(a->threads, static_cast<int>(files.size())) : 1;
     // One LibTorch thread per worker: two intra-op threads were slower even for one file
     // (bench/predict_bench, 20 panels: 425 ms at 1 thread, 622-681 ms at 2; docs/RESULTS.md).

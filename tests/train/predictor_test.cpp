@@ -77,6 +77,27 @@ TEST_F(PredictorTest, RunsEndToEndAndWritesALoadablePattern) {
   EXPECT_EQ(again.seams.size(), pred.seams.size());
 }
 
+// Excluded pairs (the CAD halves path passes a bodice's two halves) are never candidates, while
+// every other pair above the threshold stays one.
+TEST_F(PredictorTest, ExcludedPairsAreNeverCandidates) {
+  const std::string dir = make_models("excluded", 0.0);
+  PredictorOptions o;
+  o.topology_model = dir + "/topology.pt";
+  o.seam_model = dir + "/seam.pt";
+  o.connectivity_threshold = 0.0;
+  const Predictor predictor(o);
+  const Pattern p = read_garmentcode(std::string(SEAMNET_TEST_DATA) + "/raster/skirt_dart.json");
+  const int n = static_cast<int>(p.panels.size());
+  ASSERT_GE(n, 3);
+  OracleHints hints;
+  hints.excluded_pairs = {{0, 1}};
+  const Prediction pred = predictor.predict(p, &hints);
+  EXPECT_EQ(static_cast<int>(pred.candidate_pairs.size()), n + n * (n - 1) / 2 - 1);
+  for (const auto& [a, b] : pred.candidate_pairs) EXPECT_FALSE(a == 0 && b == 1);
+  for (const Seam& s : pred.seams)
+    EXPECT_FALSE(std::min(s.panel_a, s.panel_b) == 0 && std::max(s.panel_a, s.panel_b) == 1);
+}
+
 // CAD input (grain lines along x): seen turned upright, the symmetric piece as halves; the result
 // is on the input's panels and geometry.
 TEST_F(PredictorTest, CadPiecesAreSeenUprightAndAsHalvesButReportedWhole) {

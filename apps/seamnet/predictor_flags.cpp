@@ -1,0 +1,57 @@
+#include "predictor_flags.h"
+
+namespace seamnet::cli {
+
+void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
+  cmd.add_option("--threshold", f.threshold, "connectivity threshold of the candidate graph (< 0: the model's)")
+      ->capture_default_str();
+  cmd.add_option("--max-partners", f.max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")
+      ->capture_default_str();
+  cmd.add_option("--resample-cm", f.resample_cm, "resample boundaries into straight pieces of this length first");
+  cmd.add_option("--orientation", f.orientation,
+                 "grain: turn the pattern so grain lines (DXF) stand vertical, the way stage 1 is surer of; "
+                 "as-read: never turn")
+      ->check(CLI::IsMember({"grain", "as-read"}))
+      ->capture_default_str();
+  cmd.add_flag("--no-twins", f.no_twins, "leave claims of twin partners to exclusive samples (ablation)");
+  cmd.add_flag("--no-loop-direction", f.no_loop_direction,
+               "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding "
+               "between twins, copies and front/back labels (ablation)");
+  cmd.add_flag("--no-ring", f.no_ring,
+               "leave identical panels sewn among themselves (equal gores) to exclusive samples instead of sewing them "
+               "in a ring (ablation)");
+  cmd.add_flag("--no-ring-partners", f.no_ring_partners,
+               "leave a ring's waistband or flounce sewn to one member instead of shared out along the ring (ablation)");
+  cmd.add_flag("--no-ring-tails", f.no_ring_tails,
+               "GarmentCode JSON: leave out the short tail seams where an armhole meets a sleeve cap off its top "
+               "(ablation)");
+  cmd.add_flag("--no-close-junctions", f.no_close_junctions,
+               "leave band ends (collar, cuff, waistband halves) unsewn where stage 2 found no seam between them "
+               "(ablation)");
+  cmd.add_flag("--no-group-candidates", f.no_groups,
+               "leave pairs with interchangeable copies (equal cuffs) to their own stage-1 probability (ablation)");
+  cmd.add_flag("--no-halves", f.no_halves,
+               "CAD input: show the networks symmetric pieces whole instead of as two halves (ablation)");
+  cmd.add_flag("--no-neckline-rule", f.no_neckline,
+               "CAD input: leave front and back bodices to stage 1 instead of the deeper neckline (ablation)");
+}
+
+void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
+  po.connectivity_threshold = f.threshold;
+  po.max_partners = f.max_partners;
+  po.resample_cm = f.resample_cm;
+  po.orientation = f.orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
+  po.resolve_twins = !f.no_twins;
+  po.twins.by_loop_direction = !f.no_loop_direction;
+  po.copies_by_loop_direction = !f.no_loop_direction;
+  po.labels_by_loop_direction = !f.no_loop_direction;
+  po.ring_interchangeable = !f.no_ring;
+  po.ring_partners = !f.no_ring_partners;
+  po.ring_tails = !f.no_ring_tails;
+  po.close_junctions = !f.no_close_junctions;
+  po.group_candidates = !f.no_groups;
+  po.split_halves = !f.no_halves;
+  po.front_by_neckline = !f.no_neckline;
+}
+
+}  // namespace seamnet::cli

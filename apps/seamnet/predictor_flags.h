@@ -1,0 +1,27 @@
+#pragma once
+// The predictor's command-line flags, shared by `seamnet predict` and `seamnet eval stitches`:
+// one declaration of each switch, so the two commands cannot drift apart.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "seamnet/predict/predictor.h"
+
+namespace seamnet::cli {
+
+struct PredictorFlags {
+  double threshold = PredictorOptions().connectivity_threshold;
+  int max_partners = PredictorOptions().max_partners;
+  double resample_cm = 0;
+  std::string orientation = "grain";
+  bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false,
+       no_close_junctions = false, no_groups = false, no_halves = false, no_neckline = false;
+};
+
+/// Declares the flags on `cmd`, bound to `f` (which must outlive the parse).
+void add_predictor_flags(CLI::App& cmd, PredictorFlags& f);
+
+/// Sets the options the flags control; every other field of `po` is left as it is.
+void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po);
+
+}  // namespace seamnet::cli
