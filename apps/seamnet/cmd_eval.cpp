@@ -115,7 +115,7 @@ struct StitchArgs {
   PredictorOptions po;
   PredictorFlags flags;
   bool inclusive = false, geometric = false;
-  bool oracle_graph = false, oracle_labels = false;
+  bool oracle_graph = false, oracle_labels = false, by_labels = false;
 };
 
 void register_eval(CLI::App& app) {
@@ -148,6 +148,8 @@ void register_eval(CLI::App& app) {
   st->add_option("--anonymise", a->eval.anonymise_seed,
                  "score each pattern anonymised as held-out runs are: panels shuffled (this seed), names, labels, placement gone")
       ->check(CLI::Range(0, 2000000000));
+  st->add_flag("--by-labels", a->by_labels,
+               "also print the point samples per pair of ground-truth panel labels (from the files' names), up to interchangeable panels");
   st->add_flag("--oracle-labels", a->oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");
   add_predictor_flags(*st, a->flags);
   st->add_option("--models", a->models, "folder with topology.pt and seam.pt (without --oracle)")->capture_default_str();
@@ -201,6 +203,7 @@ void register_eval(CLI::App& app) {
     StitchEvalResult r = evaluate_stitch_predictor(files, fn, opts);
     std::cout << "cluster matcher: " << (po.matcher_model.empty() ? std::string("geometric") : po.matcher_model) << "\n"
               << format_stitch_scores(r);
+    if (a->by_labels) std::cout << format_by_labels(r);
     if (!a->json_out.empty()) write_file_atomic(a->json_out, stitch_scores_json(r).dump(2) + "\n");
   });
   register_eval_topology(*eval);

@@ -30,6 +30,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                "(ablation)");
   cmd.add_flag("--no-group-candidates", f.no_groups,
                "leave pairs with interchangeable copies (equal cuffs) to their own stage-1 probability (ablation)");
+  cmd.add_flag("--no-tubes", f.no_tubes,
+               "GarmentCode JSON: let a copy's claim beat an oppositely drawn twin's as any same-direction claim does, "
+               "instead of joining a tube's front and back halves (ablation)");
   cmd.add_flag("--no-halves", f.no_halves,
                "CAD input: show the networks symmetric pieces whole instead of as two halves (ablation)");
   cmd.add_flag("--no-neckline-rule", f.no_neckline,
@@ -50,6 +53,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.ring_tails = !f.no_ring_tails;
   po.close_junctions = !f.no_close_junctions;
   po.group_candidates = !f.no_groups;
+  po.tubes_by_loop_direction = !f.no_tubes;
   po.split_halves = !f.no_halves;
   po.front_by_neckline = !f.no_neckline;
 }

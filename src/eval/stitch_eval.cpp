@@ -11,9 +11,22 @@
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
 #include "seamnet/io/load.h"
+#include "seamnet/pattern/labels.h"
 #include "seamnet/reconstruct/reconstruct.h"
 
 namespace seamnet {
+namespace {
+
+using LabelTally = std::map<std::pair<int, int>, std::array<long, 4>>;
+
+void add_by_labels(LabelTally& to, const LabelTally& from) {
+  for (const auto& [key, v] : from) {
+    std::array<long, 4>& t = to[key];
+    for (size_t k = 0; k < 4; ++k) t[k] += v[k];
+  }
+}
+
+}  // namespace
 
 std::vector<std::string> list_pattern_files(const std::string& dir, const std::vector<std::string>& ids) {
   namespace fs = std::filesystem;
@@ -46,10 +59,16 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
     for (size_t i = next++; i < files.size(); i = next++) {
       try {
         Pattern truth = load_pattern(files[i]);
+        std::vector<int> labels;
+        for (int k = 0; k < static_cast<int>(truth.panels.size()); ++k) labels.push_back(label_from_name(truth, k));
         if (options.anonymise_seed >= 0) {
           uint64_t h = static_cast<uint64_t>(options.anonymise_seed) * 0x9E3779B97F4A7C15ull;
           for (unsigned char ch : std::filesystem::path(files[i]).filename().string()) h = (h ^ ch) * 0x100000001B3ull;
-          truth = anonymised(truth, h);
+          std::vector<int> order;
+          truth = anonymised(truth, h, &order);
+          std::vector<int> shuffled;
+          for (int k : order) shuffled.push_back(labels[static_cast<size_t>(k)]);
+          labels = std::move(shuffled);
         }
         std::vector<Boundary> bs = make_boundaries(truth);
         std::vector<Seam> gt = seams_from_stitches(truth, bs);
@@ -69,6 +88,11 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
         std::vector<int> perm;
         const StitchCounts ci = evaluate_stitches_interchangeable(bs, canon, group, gt, pred, options.metrics, &perm);
         parts[t].counts_interchangeable.add(ci);
+        StitchMetricsOptions with_labels = options.metrics;
+        with_labels.panel_labels = labels;
+        const StitchCounts cl =
+            evaluate_stitches(bs, gt, perm.empty() ? pred : permute_seams(pred, perm, canon), with_labels);
+        add_by_labels(parts[t].by_labels, cl.by_labels);
         parts[t].per_garment_f1_interchangeable.emplace_back(files[i], score(ci).point_f1);
         if (*std::max_element(group.begin(), group.end()) + 1 < static_cast<int>(group.size()))
           ++parts[t].garments_with_congruent;
@@ -92,6 +116,7 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
   for (const auto& p : parts) {
     out.counts.add(p.counts);
     out.counts_interchangeable.add(p.counts_interchangeable);
+    add_by_labels(out.by_labels, p.by_labels);
     out.garments_with_congruent += p.garments_with_congruent;
     out.garments_renamed += p.garments_renamed;
     out.patterns += p.patterns;
@@ -134,6 +159,34 @@ std::string format_stitch_scores(const StitchEvalResult& r) {
   return out;
 }
 
+std::string format_by_labels(const StitchEvalResult& r, int rows) {
+  long gt_total = 0, pred_total = 0;
+  for (const auto& [key, v] : r.by_labels) gt_total += v[0], pred_total += v[2];
+  std::vector<std::pair<long, std::pair<int, int>>> order;
+  for (const auto& [key, v] : r.by_labels) order.push_back({(v[0] - v[1]) + (v[2] - v[3]), key});
+  std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first || (x.first == y.first && x.second < y.second); });
+  auto name = [](int label) { return label < 0 ? "unknown" : label_name(label); };
+  std::string out;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "by ground-truth panel labels, up to interchangeable panels (%ld GT / %ld predicted samples):\n"
+                "  %-24s %9s %7s %8s %9s %7s %8s\n",
+                gt_total, pred_total, "labels", "GT", "recall", "missed%", "predicted", "prec.", "wrong%");
+  out += buf;
+  int shown = 0;
+  for (const auto& [lost, key] : order) {
+    if (shown++ >= rows) break;
+    const std::array<long, 4>& v = r.by_labels.at(key);
+    const std::string pair = std::string(name(key.first)) + " - " + name(key.second);
+    std::snprintf(buf, sizeof buf, "  %-24s %9ld %7.4f %8.2f %9ld %7.4f %8.2f\n", pair.c_str(), v[0],
+                  v[0] ? static_cast<double>(v[1]) / v[0] : 1.0, gt_total ? 100.0 * (v[0] - v[1]) / gt_total : 0.0,
+                  v[2], v[2] ? static_cast<double>(v[3]) / v[2] : 1.0,
+                  pred_total ? 100.0 * (v[2] - v[3]) / pred_total : 0.0);
+    out += buf;
+  }
+  return out;
+}
+
 Json stitch_scores_json(const StitchEvalResult& r) {
   StitchScores s = score(r.counts);
   Json j;
@@ -163,6 +216,11 @@ Json stitch_scores_json(const StitchEvalResult& r) {
   Json gi = Json::object();
   for (const auto& [f, v] : r.per_garment_f1_interchangeable) gi[f] = v;
   j["garments_interchangeable"] = gi;
+  Json bl = Json::array();
+  for (const auto& [key, v] : r.by_labels)
+    bl.push_back({{"labels", {key.first < 0 ? "unknown" : label_name(key.first), key.second < 0 ? "unknown" : label_name(key.second)}},
+                  {"gt_samples", v[0]}, {"gt_right", v[1]}, {"predicted_samples", v[2]}, {"predicted_right", v[3]}});
+  j["by_labels_interchangeable"] = bl;
   return j;
 }
 

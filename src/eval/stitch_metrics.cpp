@@ -14,11 +14,19 @@ namespace {
 std::pair<int, int> pair_key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 // Samples both sides of each seam in `from`; checks each against `against`. Adds to the totals
-// per type of the sampled seam.
+// per type of the sampled seam and, with labels, to by_labels[pair][slot], [slot + 1].
 void point_check(const std::vector<Boundary>& bs, const std::vector<Seam>& from, const std::vector<Seam>& against,
                  const StitchMetricsOptions& opt, long* total, long* right, std::array<long, kNumSeamTypes>* t_total,
-                 std::array<long, kNumSeamTypes>* t_right) {
+                 std::array<long, kNumSeamTypes>* t_right, StitchCounts* by_labels, int slot) {
+  const std::vector<int>& labels = opt.panel_labels;
+  SEAMNET_CHECK(labels.empty() || labels.size() == bs.size(),
+                "stitch metrics: " << labels.size() << " panel labels for " << bs.size() << " panels");
   for (const Seam& s : from) {
+    std::array<long, 4>* tally = nullptr;
+    if (!labels.empty()) {
+      const int la = labels[static_cast<size_t>(s.panel_a)], lb = labels[static_cast<size_t>(s.panel_b)];
+      tally = &by_labels->by_labels[{std::min(la, lb), std::max(la, lb)}];
+    }
     for (int side = 0; side < 2; ++side) {
       const Seam v = side == 0 ? s : flip_sides(s);
       const Boundary& ba = bs[v.panel_a];
@@ -40,9 +48,11 @@ void point_check(const std::vector<Boundary>& bs, const std::vector<Seam>& from,
         }
         ++*total;
         ++(*t_total)[static_cast<int>(s.type)];
+        if (tally) ++(*tally)[static_cast<size_t>(slot)];
         if (ok) {
           ++*right;
           ++(*t_right)[static_cast<int>(s.type)];
+          if (tally) ++(*tally)[static_cast<size_t>(slot + 1)];
         }
       }
     }
@@ -110,6 +120,10 @@ void StitchCounts::add(const StitchCounts& o) {
   dice_total += o.dice_total;
   garments += o.garments;
   garments_success += o.garments_success;
+  for (const auto& [key, v] : o.by_labels) {
+    std::array<long, 4>& mine = by_labels[key];
+    for (size_t k = 0; k < 4; ++k) mine[k] += v[k];
+  }
 }
 
 double f1(double p, double r) { return p + r > 0 ? 2 * p * r / (p + r) : 0.0; }
@@ -142,8 +156,8 @@ StitchCounts evaluate_stitches(const std::vector<Boundary>& bs, const std::vecto
                                const std::vector<Seam>& pred, const StitchMetricsOptions& opt) {
   StitchCounts c;
   c.garments = 1;
-  point_check(bs, truth, pred, opt, &c.point_gt, &c.point_gt_right, &c.type_gt, &c.type_gt_right);
-  point_check(bs, pred, truth, opt, &c.point_pred, &c.point_pred_right, &c.type_pred, &c.type_pred_right);
+  point_check(bs, truth, pred, opt, &c.point_gt, &c.point_gt_right, &c.type_gt, &c.type_gt_right, &c, 0);
+  point_check(bs, pred, truth, opt, &c.point_pred, &c.point_pred_right, &c.type_pred, &c.type_pred_right, &c, 2);
 
   // Seam matching: greedy by IoU.
   c.seam_gt = static_cast<long>(truth.size());

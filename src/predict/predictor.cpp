@@ -710,7 +710,7 @@ std::vector<std::vector<double>> real_vertices(const std::vector<raster::Canonic
 int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<double>& perimeter_cm,
                         const std::vector<double>& area_cm2, const std::vector<std::vector<double>>& vertices,
                         const Pattern& pattern, const std::vector<Boundary>& boundaries,
-                        const ReconstructOptions& reconstruct, const TwinOptions& o) {
+                        const ReconstructOptions& reconstruct, const TwinOptions& o, const std::vector<int>& copies) {
   if (evidence.size() < 2) return 0;
   SEAMNET_CHECK(perimeter_cm.size() == pattern.panels.size() && area_cm2.size() == pattern.panels.size() &&
                     vertices.size() == pattern.panels.size() && boundaries.size() == pattern.panels.size(),
@@ -790,7 +790,14 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
         const size_t smaller = std::min(on_x, on_y);
         if (smaller == 0 || static_cast<double>(both) < o.min_overlap * static_cast<double>(smaller)) continue;
         if (by_loop) {  // decided before any length comparison
-          competitions.push_back({cw_x == cw_p ? x : y, cw_x == cw_p ? y : x, 2.0});
+          // A copy of p (identical and drawn the same way) against a twin drawn the other way: the
+          // halves of a tube (a cuff's front and back) are sewn to each other, not two fronts.
+          auto copy_of_p = [&](int q) {
+            return !copies.empty() && copies[static_cast<size_t>(q)] == copies[static_cast<size_t>(p)] &&
+                   boundaries[static_cast<size_t>(q)].is_clockwise() == cw_p;
+          };
+          const bool x_wins = copy_of_p(qx) != copy_of_p(qy) ? !copy_of_p(qx) : cw_x == cw_p;
+          competitions.push_back({x_wins ? x : y, x_wins ? y : x, 2.0});
           continue;
         }
         const double mx = score(x), my = score(y);
@@ -1408,7 +1415,8 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     TwinOptions twins = options_.twins;
     twins.by_loop_direction &= loops;
     resolve_twin_claims(evidence, perimeter, area, real_vertices(canon, options_.twins.vertex_turn_deg), pattern,
-                        boundaries, options_.reconstruct, twins);
+                        boundaries, options_.reconstruct, twins,
+                        options_.tubes_by_loop_direction ? interchangeable : std::vector<int>());
   }
   if (options_.exclusive_samples && options_.consistent_rounds > 0)
     keep_consistent_per_sample(evidence, static_cast<int>(n), options_.reconstruct.threshold,

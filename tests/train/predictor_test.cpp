@@ -697,6 +697,36 @@ TEST(ResolveTwinClaims, TwinsDrawnFromOppositeFacesAreDecidedByLoopDirection) {
   EXPECT_EQ(longer.evidence[0].panel_b, 2);
 }
 
+// A tube: P, its copy Q1 (drawn the same way) and Q2 (the same outline drawn clockwise, a back half)
+// all claim each other's top edge. Among copies (one interchangeable group) the oppositely drawn
+// twin keeps P's claim; without the groups the same-direction rule gives it to the copy.
+TEST(ResolveTwinClaims, TubesJoinAFrontAndABackHalfNotTwoCopies) {
+  namespace tp = testing_patterns;
+  const ReconstructOptions ro = PredictorOptions().reconstruct;
+  TwinCase c;
+  c.pattern.panels = {tp::rect("p", 0, 0, 20, 10), tp::rect("q1", 0, 0, 20, 10),
+                      tp::rect("q2", 0, 0, 20, 10, /*clockwise=*/true)};
+  c.boundaries = make_boundaries(c.pattern);
+  c.vertices = real_vertices(raster::canonicalise(c.pattern), 3.0);
+  c.perimeter = {60, 60, 60};
+  c.area = {200, 200, 200};
+  for (int q : {1, 2}) {
+    PairEvidence e;
+    e.panel_a = 0, e.panel_b = q, e.pair_probability = 0.9;
+    e.a = stretch(60, 30, 50);
+    e.b = stretch(60, 30, 50);
+    c.evidence.push_back(e);
+  }
+  TwinCase plain = c;
+  EXPECT_EQ(resolve_twin_claims(plain.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro), 1);
+  ASSERT_EQ(plain.evidence.size(), 1u);
+  EXPECT_EQ(plain.evidence[0].panel_b, 1);
+  const std::vector<int> copies{0, 0, 0};
+  EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro, {}, copies), 1);
+  ASSERT_EQ(c.evidence.size(), 1u);
+  EXPECT_EQ(c.evidence[0].panel_b, 2);
+}
+
 TEST(ResolveTwinClaims, LeavesUndecidableAndUnrelatedClaimsAlone) {
   const ReconstructOptions ro = PredictorOptions().reconstruct;
   {  // identical copies: equal lengths, nothing to decide

@@ -26,6 +26,10 @@ struct StitchEvalResult {
   /// panels / were scored under a renaming other than the identity.
   StitchCounts counts_interchangeable;
   int garments_with_congruent = 0, garments_renamed = 0;
+  /// The point samples of counts_interchangeable per pair of ground-truth panel labels (read from
+  /// the files' panel names before any anonymising; −1 where a name gives none): where the
+  /// remaining loss lies (StitchCounts::by_labels).
+  std::map<std::pair<int, int>, std::array<long, 4>> by_labels;
   int patterns = 0;
   std::vector<std::pair<std::string, std::string>> failures;  ///< file, message
   std::vector<std::pair<std::string, double>> per_garment_f1;  ///< file, point F1
@@ -54,6 +58,10 @@ struct StitchEvalOptions {
 
 /// Pattern files under `dir` (recursively), sorted; filtered by `ids` when given.
 std::vector<std::string> list_pattern_files(const std::string& dir, const std::vector<std::string>& ids = {});
+
+/// The by_labels table (up to interchangeable panels), label pairs ordered by the samples they lose
+/// (missed ground-truth samples + wrong predicted ones), at most `rows` of them.
+std::string format_by_labels(const StitchEvalResult& r, int rows = 30);
 
 /// Evaluates `predictor` on every file. Ground truth from each file's stitches.
 StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& files, const SeamPredictor& predictor,

@@ -18,6 +18,8 @@
 ///  - boundary Dice: 2|P ∩ G| / (|P| + |G|) in arc length, summed over (pair, panel side).
 
 #include <array>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "seamnet/raster/canonical.h"
@@ -31,6 +33,9 @@ struct StitchMetricsOptions {
   double iou = 0.5;
   double overlap_tol_cm = 0.5;
   double success_f1 = 0.95;
+  /// Per panel (−1: unknown), the panel's label: when given, evaluate_stitches also counts the
+  /// point samples per unordered pair of the labels of a seam's two panels (StitchCounts::by_labels).
+  std::vector<int> panel_labels;
 };
 
 /// Counts, so that garments can be summed (micro averages).
@@ -46,6 +51,9 @@ struct StitchCounts {
   long overlap_seams = 0;  ///< predicted seams with an overlapping side
   double dice_inter = 0, dice_total = 0;
   int garments = 0, garments_success = 0;
+  /// With StitchMetricsOptions::panel_labels: (lower label, higher label) → {ground-truth samples,
+  /// right ones, predicted samples, right ones} of the seams between panels of those labels.
+  std::map<std::pair<int, int>, std::array<long, 4>> by_labels;
 
   void add(const StitchCounts& o);
 };

@@ -162,6 +162,10 @@ struct PredictorOptions {
   /// decided by length").
   bool resolve_twins = true;
   TwinOptions twins;
+  /// resolve_twin_claims with the interchangeable copies: on GarmentCode JSON a copy's claim loses
+  /// to an oppositely drawn twin's (tubes join a front and a back half). Measured in
+  /// docs/RESULTS.md ("Session 13").
+  bool tubes_by_loop_direction = true;
   /// Interchangeable copies (four equal cuffs) share stage 1's belief: a sleeve half connects to
   /// one of four copies, so each gets ~1/4 and the pair misses the candidate threshold. true: a
   /// pair (a, b) with b one of a group of 2 to ring_min_members − 1 copies (all sizes without
@@ -326,10 +330,15 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
 /// is not compared. Identical copies (equal lengths) stay undecided. `perimeter_cm`, `area_cm2`:
 /// per panel; `vertices`: per panel, the stored-loop positions seam ends may move to
 /// (real_vertices). Returns the number of dropped pairs.
+/// `copies` (optional, per panel: raster::interchangeable_panels groups): with loop directions, a
+/// claim on p by a copy of p (same group, loop running the same way) loses to one by a twin whose
+/// loop runs the other way — a tube (a cuff, a flared cuff) joins a front and a back half, not two
+/// fronts — instead of the same-direction rule.
 int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<double>& perimeter_cm,
                         const std::vector<double>& area_cm2, const std::vector<std::vector<double>>& vertices,
                         const Pattern& pattern, const std::vector<Boundary>& boundaries,
-                        const ReconstructOptions& reconstruct, const TwinOptions& options = {});
+                        const ReconstructOptions& reconstruct, const TwinOptions& options = {},
+                        const std::vector<int>& copies = {});
 
 /// Interchangeable copies (raster::interchangeable_panels) have identical maps with every partner,
 /// so a partner q's claim on its side comes once per copy and exclusive samples would hand all of it
