@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "seamnet/core/error.h"
 #include "test_patterns.h"
 
 namespace seamnet {
@@ -90,6 +91,33 @@ TEST(StitchMetrics, WrongPartnerAndOverlaps) {
   EXPECT_DOUBLE_EQ(s.overlap_ratio, 1.0);
   EXPECT_DOUBLE_EQ(s.seam_precision, 0.5);
   EXPECT_DOUBLE_EQ(s.point_recall, 1.0);
+}
+
+// With panel labels, the samples are also counted per pair of labels: A (label 3) – B (label 1)
+// has the ground truth's 20 samples, half of them found, and the half seam's 10 right ones;
+// A – C (labels 3, 5) only a predicted seam of 6 cm, 12 samples, none right.
+TEST(StitchMetrics, SamplesByLabelPairByHand) {
+  Fixture f;
+  Seam half = f.gt;
+  half.a = {10, 5};
+  half.b = {35, 5};
+  Seam to_c;
+  to_c.panel_a = 0;
+  to_c.panel_b = 2;
+  to_c.a = {0, 6};
+  to_c.b = {0, 6};
+  StitchMetricsOptions o;
+  EXPECT_TRUE(evaluate_stitches(f.bs, {f.gt}, {half, to_c}, o).by_labels.empty());
+  o.panel_labels = {3, 1, 5};
+  StitchCounts c = evaluate_stitches(f.bs, {f.gt}, {half, to_c}, o);
+  ASSERT_EQ(c.by_labels.size(), 2u);
+  EXPECT_EQ(c.by_labels.at({1, 3}), (std::array<long, 4>{20, 10, 10, 10}));
+  EXPECT_EQ(c.by_labels.at({3, 5}), (std::array<long, 4>{0, 0, 12, 0}));
+  StitchCounts sum = c;
+  sum.add(c);
+  EXPECT_EQ(sum.by_labels.at({1, 3}), (std::array<long, 4>{40, 20, 20, 20}));
+  o.panel_labels = {3, 1};
+  EXPECT_THROW(evaluate_stitches(f.bs, {f.gt}, {half}, o), Error);
 }
 
 TEST(StitchMetrics, NothingPredicted) {
