@@ -95,6 +95,11 @@ void register_train_seam(CLI::App& train) {
                 "w_excl: penalty on maps of one panel that claim the same boundary pixel")->capture_default_str()
       ->check(CLI::Range(0.0, 1000.0));
   t->add_flag("--resume", o->resume, "continue from <out>.ckpt");
+  t->add_option("--oversample-rare", o->oversample_rare,
+                 "draw garments with rare seams more often: weight (f_max / f)^this over the label pairs of their seams (0: uniformly)")
+      ->capture_default_str();
+  t->add_option("--oversample-cap", o->oversample_cap, "--oversample-rare: no garment weighs more than this")
+      ->capture_default_str();
   t->add_flag("--keep-epochs", o->keep_epochs, "also write each fine-tuning epoch's weights to <out stem>.epoch<N>.pt");
   t->add_option("--init", o->init_model, "start from this seam model's weights (fresh optimiser and schedule)")
       ->check(CLI::ExistingFile);

@@ -1,11 +1,13 @@
 #include "seamnet/train/epoch.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <numeric>
 #include <sstream>
 
+#include "seamnet/core/error.h"
 #include "seamnet/train/checkpoint.h"
 #include "seamnet/train/progress.h"
 
@@ -18,6 +20,24 @@ EpochDraw draw_epoch(uint64_t seed, int64_t epoch, size_t count, int64_t take) {
   std::iota(d.order.begin(), d.order.end(), 0);
   std::shuffle(d.order.begin(), d.order.end(), d.rng);
   if (take > 0 && static_cast<size_t>(take) < count) d.order.resize(static_cast<size_t>(take));
+  return d;
+}
+
+EpochDraw draw_epoch_weighted(uint64_t seed, int64_t epoch, const std::vector<double>& weights, int64_t take) {
+  EpochDraw d{std::mt19937(static_cast<uint32_t>(seed * 1000003ULL + static_cast<uint64_t>(epoch))), {}};
+  torch::manual_seed(seed * 7919ULL + static_cast<uint64_t>(epoch));
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<std::pair<double, size_t>> keys;
+  for (size_t k = 0; k < weights.size(); ++k) {
+    SEAMNET_CHECK(weights[k] > 0, "draw_epoch_weighted: weight " << weights[k] << " of garment " << k);
+    // log(u) / w orders as u^(1/w) and does not underflow.
+    keys.emplace_back(std::log(std::max(uniform(d.rng), 1e-300)) / weights[k], k);
+  }
+  const size_t n = take > 0 ? std::min(static_cast<size_t>(take), keys.size()) : keys.size();
+  std::partial_sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(n), keys.end(),
+                    [](const auto& x, const auto& y) { return x.first > y.first; });
+  for (size_t k = 0; k < n; ++k) d.order.push_back(keys[k].second);
+  std::shuffle(d.order.begin(), d.order.end(), d.rng);
   return d;
 }
 

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -25,6 +27,28 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // --- data ----------------------------------------------------------------------------------------
+
+std::vector<double> rare_seam_weights(const std::vector<raster::CachedGarment>& garments, double power, double cap) {
+  std::vector<double> w(garments.size(), 1.0);
+  if (power <= 0 || garments.empty()) return w;
+  auto pairs_of = [](const raster::CachedGarment& g) {
+    std::set<std::pair<int, int>> out;
+    for (const raster::CachedSeam& s : g.seams) {
+      const int a = g.panels.at(s.panel).label, b = g.panels.at(s.partner).label;
+      out.insert(std::minmax(a, b));
+    }
+    return out;
+  };
+  std::map<std::pair<int, int>, int64_t> count;
+  for (const auto& g : garments)
+    for (const auto& p : pairs_of(g)) ++count[p];
+  int64_t most = 1;
+  for (const auto& [p, c] : count) most = std::max(most, c);
+  for (size_t k = 0; k < garments.size(); ++k)
+    for (const auto& p : pairs_of(garments[k]))
+      w[k] = std::max(w[k], std::min(cap, std::pow(static_cast<double>(most) / static_cast<double>(count[p]), power)));
+  return w;
+}
 
 namespace {
 
@@ -323,6 +347,13 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
               "val_overlap", "val_empty_rate", "seconds"},
              o.resume && st.epoch > 0);
 
+  const std::vector<double> draw_weights = rare_seam_weights(train, o.oversample_rare, o.oversample_cap);
+  if (o.oversample_rare > 0 && o.progress) {
+    const double top = *std::max_element(draw_weights.begin(), draw_weights.end());
+    const double mean = std::accumulate(draw_weights.begin(), draw_weights.end(), 0.0) / static_cast<double>(draw_weights.size());
+    std::cerr << "oversampling rare seams (power " << o.oversample_rare << "): weights mean " << std::setprecision(3)
+              << mean << ", max " << top << "\n";
+  }
   const int64_t epoch_garments = o.epoch_size > 0 ? std::min<int64_t>(o.epoch_size, train.size())
                                                   : static_cast<int64_t>(train.size());
   const int64_t steps_per_epoch = (epoch_garments + o.batch - 1) / o.batch;
@@ -334,7 +365,8 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
     const int64_t phase_epoch = pretrain ? epoch - 1 : epoch - 1 - o.pretrain_epochs;
     const int64_t phase_total = (pretrain ? o.pretrain_epochs : o.epochs) * steps_per_epoch;
     const auto e0 = std::chrono::steady_clock::now();
-    EpochDraw draw = draw_epoch(o.seed, epoch, train.size(), epoch_garments);
+    EpochDraw draw = o.oversample_rare > 0 ? draw_epoch_weighted(o.seed, epoch, draw_weights, epoch_garments)
+                                           : draw_epoch(o.seed, epoch, train.size(), epoch_garments);
     net->train();
     auto loss_of = [&](int64_t begin, int64_t end) {
       std::vector<SeamSample> batch;
@@ -387,6 +419,8 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
                                        {"exclusive_weight", o.loss.exclusive_weight()},
                                        {"initial_weight", o.loss.initial_weight()}}},
                              {"false_pair_ratio", o.sampling.false_pair_ratio},
+                             {"oversample_rare", o.oversample_rare},
+                             {"oversample_cap", o.oversample_cap},
                              {"false_self_pairs", o.sampling.false_self_pairs},
                              {"init", init_meta},
                              {"stage1_model", o.stage1_model},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -125,6 +126,23 @@ TEST(SeamSample, HardPairsBecomeFalseCandidatesBeforeTheRandomOnes) {
   EXPECT_EQ(seam_sample(g, nullptr, o, sem, hard).inputs.pairs.size(0), p);
   EXPECT_THROW(seam_sample(g, &rng, o, sem, {{1, 0}}), Error);
   EXPECT_THROW(seam_sample(g, &rng, o, sem, {{0, n}}), Error);
+}
+
+// Rare seams: a garment's weight is its rarest label pair's (f_max / f)^power, capped.
+TEST(RareSeamWeights, RarerLabelPairsWeighMore) {
+  const auto train = load_cache(cache_file(cache_dir(), "train"));
+  ASSERT_EQ(train.size(), 1u);
+  std::vector<raster::CachedGarment> gs{train[0], train[0], train[0], train[0]};
+  EXPECT_EQ(rare_seam_weights(gs, 0.0), std::vector<double>(4, 1.0));
+  EXPECT_EQ(rare_seam_weights(gs, 0.5), std::vector<double>(4, 1.0));  // every pair in every garment
+  // Relabel one garment's first sewn panel: its pairs become rare (1 garment of 4).
+  int8_t& l = gs[3].panels.at(gs[3].seams.at(0).panel).label;
+  l = static_cast<int8_t>((l + 1) % 12);
+  const std::vector<double> w = rare_seam_weights(gs, 0.5);
+  // The relabelled panel's old pairs are now in 3 of the 4 garments, its new ones in 1.
+  EXPECT_NEAR(w[0], std::sqrt(4.0 / 3.0), 1e-12);
+  EXPECT_NEAR(w[3], 2.0, 1e-12);
+  EXPECT_NEAR(rare_seam_weights(gs, 2.0, 3.0)[3], 3.0, 1e-12);  // 16, capped
 }
 
 TEST(SeamTrain, BothPhasesBestModelAndResume) {

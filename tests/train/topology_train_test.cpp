@@ -2,6 +2,8 @@
 // model with metadata, resume continuing the same run, mismatched resume rejected.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -158,6 +160,25 @@ TEST(TrainEpoch, DrawsTheSameOrderPerSeedAndStepsOncePerBatch) {
   EXPECT_FALSE(over_budget(100, 0, false));
   EXPECT_FALSE(over_budget(100, 2, false));
   EXPECT_TRUE(over_budget(121, 2, false));
+}
+
+// Weighted draws: distinct garments, the same per seed, and a garment of weight 4 drawn about four
+// times as often as one of weight 1 when few are taken.
+TEST(TrainEpoch, WeightedDrawsFavourHeavyGarments) {
+  std::vector<double> w(20, 1.0);
+  for (size_t k = 0; k < 5; ++k) w[k] = 4.0;
+  const EpochDraw a = draw_epoch_weighted(5, 2, w, 6), b = draw_epoch_weighted(5, 2, w, 6);
+  EXPECT_EQ(a.order, b.order);
+  EXPECT_EQ(std::set<size_t>(a.order.begin(), a.order.end()).size(), 6u);
+  EXPECT_EQ(draw_epoch_weighted(5, 2, w, 0).order.size(), 20u);
+  long heavy = 0, light = 0;
+  for (int64_t epoch = 1; epoch <= 400; ++epoch)
+    for (size_t k : draw_epoch_weighted(1, epoch, w, 2).order) (k < 5 ? heavy : light)++;
+  // Per garment, heavy ones are drawn ~4× as often (exactly 4× only as the share taken → 0).
+  const double ratio = (heavy / 5.0) / (light / 15.0);
+  EXPECT_GT(ratio, 3.0);
+  EXPECT_LT(ratio, 5.0);
+  EXPECT_THROW(draw_epoch_weighted(1, 1, {1.0, 0.0}, 1), Error);
 }
 
 TEST(TrainProgress, CosineScheduleAndCsvHeaderCheck) {

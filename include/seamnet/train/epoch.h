@@ -21,6 +21,11 @@ struct EpochDraw {
 };
 EpochDraw draw_epoch(uint64_t seed, int64_t epoch, size_t count, int64_t take = 0);
 
+/// The same with garment k drawn in proportion to weights[k] > 0 (without replacement: each
+/// garment's key u^(1/w), u uniform from the epoch's generator, the `take` largest keys, in
+/// random order). Equal weights draw as many garments of each kind as draw_epoch would on average.
+EpochDraw draw_epoch_weighted(uint64_t seed, int64_t epoch, const std::vector<double>& weights, int64_t take);
+
 struct EpochStats {
   double mean_loss = 0;  ///< per garment
   double last_lr = 0;

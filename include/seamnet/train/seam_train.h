@@ -103,6 +103,10 @@ struct SeamTrainOptions {
   /// > 0: an epoch is this many garments drawn without replacement (seeded per epoch) instead of
   /// the whole training set, so that validation, checkpoints and resume points come often on a CPU.
   int64_t epoch_size = 0;
+  /// > 0: garments with rare seams are drawn more often (rare_seam_weights with this power);
+  /// 0: uniformly.
+  double oversample_rare = 0;
+  double oversample_cap = 4;  ///< no garment weighs more than this
   double max_minutes = 0;
   /// Also write every fine-tuning epoch's weights to <out stem>.epoch<N>.pt (same metadata as the
   /// best file), so that epochs can be compared end to end, where the validation score above is
@@ -110,6 +114,13 @@ struct SeamTrainOptions {
   bool keep_epochs = false;
   bool progress = true;
 };
+
+/// Per garment, the weight of drawing it: over its seams' pairs of panel labels (unordered, the
+/// ground-truth labels of the cache), the largest (f_max / f)^power, where f is the number of
+/// garments with a seam of that label pair and f_max that of the most common pair, at most `cap`
+/// (a pair seen once would otherwise outweigh everything). power 0: all 1.
+std::vector<double> rare_seam_weights(const std::vector<raster::CachedGarment>& garments, double power,
+                                      double cap = 4);
 
 struct SeamTrainResult {
   int epochs_done = 0, best_epoch = 0;
