@@ -143,6 +143,9 @@ void register_eval(CLI::App& app) {
   st->add_flag("--mirror-average", po.mirror_average, "average both networks' readings with those of the mirror image");
   st->add_option("--consistent-rounds", po.consistent_rounds, "exclusive samples keep a pair's two sides consistent, in up to N rounds (0: per panel)")->capture_default_str();
   st->add_option("--consistent-keep", po.consistent_keep_fraction, "consistent exclusive samples: share of a side's claim a pair must keep")->capture_default_str();
+  st->add_option("--twin-loop-tolerance", po.twins.loop_tolerance,
+                 "twins drawn opposite ways (decided by loop direction) may differ this much in perimeter and area")
+      ->capture_default_str();
   st->add_option("--ring-min", po.ring_min_members, "rings of identical panels: at least this many")->capture_default_str();
   st->add_flag("--oracle-graph", a->oracle_graph, "diagnostic: the ground-truth panel graph as stage 2's candidate pairs");
   st->add_option("--anonymise", a->eval.anonymise_seed,

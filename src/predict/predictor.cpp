@@ -715,10 +715,10 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
   SEAMNET_CHECK(perimeter_cm.size() == pattern.panels.size() && area_cm2.size() == pattern.panels.size() &&
                     vertices.size() == pattern.panels.size() && boundaries.size() == pattern.panels.size(),
                 "resolve_twin_claims: per-panel inputs of different sizes");
-  auto near = [&](double x, double y) { return std::abs(x - y) <= o.tolerance * std::max(std::abs(x), std::abs(y)); };
-  auto twins = [&](int x, int y) {
-    return near(perimeter_cm[static_cast<size_t>(x)], perimeter_cm[static_cast<size_t>(y)]) &&
-           near(area_cm2[static_cast<size_t>(x)], area_cm2[static_cast<size_t>(y)]);
+  auto near = [](double x, double y, double tol) { return std::abs(x - y) <= tol * std::max(std::abs(x), std::abs(y)); };
+  auto twins = [&](int x, int y, double tol) {
+    return near(perimeter_cm[static_cast<size_t>(x)], perimeter_cm[static_cast<size_t>(y)], tol) &&
+           near(area_cm2[static_cast<size_t>(x)], area_cm2[static_cast<size_t>(y)], tol);
   };
   // The lengths an interval can have with each end moved to a vertex within reach (an end with no
   // vertex in reach stays).
@@ -774,7 +774,10 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
       for (int p : {ex.panel_a, ex.panel_b}) {
         if (p != ey.panel_a && p != ey.panel_b) continue;
         const int qx = partner(ex, p), qy = partner(ey, p);
-        if (qx == qy || !twins(qx, qy)) continue;
+        if (qx == qy) continue;
+        const bool opposite_loops = boundaries[static_cast<size_t>(qx)].is_clockwise() !=
+                                    boundaries[static_cast<size_t>(qy)].is_clockwise();
+        if (!twins(qx, qy, o.by_loop_direction && opposite_loops ? o.loop_tolerance : o.tolerance)) continue;
         const std::vector<float>&rx = reading(ex, p), &ry = reading(ey, p);
         SEAMNET_CHECK(rx.size() == ry.size(), "evidence of one panel read at different samples");
         const bool cw_p = boundaries[static_cast<size_t>(p)].is_clockwise();

@@ -727,6 +727,23 @@ TEST(ResolveTwinClaims, TubesJoinAFrontAndABackHalfNotTwoCopies) {
   EXPECT_EQ(c.evidence[0].panel_b, 2);
 }
 
+// Partners drawn opposite ways count as twins within TwinOptions::loop_tolerance (a sleeve's back
+// half is a few per cent smaller): Q1 (20 × 10, clockwise) and Q2 (22 × 10: 6 % longer, 10 % larger)
+// are decided by the loop; with the plain 3 % tolerance they are not twins and nothing is decided.
+TEST(ResolveTwinClaims, OppositelyDrawnPartnersMayDifferMore) {
+  const ReconstructOptions ro = PredictorOptions().reconstruct;
+  TwinCase c = twin_case(22.0);
+  c.pattern.panels[1] = testing_patterns::rect("q1", 0, 0, 20, 10, /*clockwise=*/true);
+  c.boundaries = make_boundaries(c.pattern);
+  TwinCase strict = c;
+  TwinOptions narrow;
+  narrow.loop_tolerance = 0.03;
+  EXPECT_EQ(resolve_twin_claims(strict.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro, narrow), 0);
+  EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro), 1);
+  ASSERT_EQ(c.evidence.size(), 1u);
+  EXPECT_EQ(c.evidence[0].panel_b, 2);  // drawn counter-clockwise, as P
+}
+
 TEST(ResolveTwinClaims, LeavesUndecidableAndUnrelatedClaimsAlone) {
   const ReconstructOptions ro = PredictorOptions().reconstruct;
   {  // identical copies: equal lengths, nothing to decide
