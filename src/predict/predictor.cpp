@@ -762,6 +762,10 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
     return p == e.panel_a ? e.a.prob : e.b.prob;
   };
   auto partner = [](const PairEvidence& e, int p) { return p == e.panel_a ? e.panel_b : e.panel_a; };
+  std::vector<bool> clockwise;
+  for (const Boundary& b : boundaries) clockwise.push_back(b.is_clockwise());
+  SEAMNET_CHECK(copies.empty() || copies.size() == boundaries.size(), "resolve_twin_claims: " << copies.size()
+                                                                         << " copy groups for " << boundaries.size() << " panels");
   struct Competition {
     size_t winner, loser;
     double decisiveness;
@@ -775,15 +779,12 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
         if (p != ey.panel_a && p != ey.panel_b) continue;
         const int qx = partner(ex, p), qy = partner(ey, p);
         if (qx == qy) continue;
-        const bool opposite_loops = boundaries[static_cast<size_t>(qx)].is_clockwise() !=
-                                    boundaries[static_cast<size_t>(qy)].is_clockwise();
-        if (!twins(qx, qy, o.by_loop_direction && opposite_loops ? o.loop_tolerance : o.tolerance)) continue;
+        const bool cw_p = clockwise[static_cast<size_t>(p)], cw_x = clockwise[static_cast<size_t>(qx)],
+                   cw_y = clockwise[static_cast<size_t>(qy)];
+        const bool by_loop = o.by_loop_direction && cw_x != cw_y;
+        if (!twins(qx, qy, by_loop ? o.loop_tolerance : o.tolerance)) continue;
         const std::vector<float>&rx = reading(ex, p), &ry = reading(ey, p);
         SEAMNET_CHECK(rx.size() == ry.size(), "evidence of one panel read at different samples");
-        const bool cw_p = boundaries[static_cast<size_t>(p)].is_clockwise();
-        const bool cw_x = boundaries[static_cast<size_t>(qx)].is_clockwise();
-        const bool cw_y = boundaries[static_cast<size_t>(qy)].is_clockwise();
-        const bool by_loop = o.by_loop_direction && cw_x != cw_y;
         size_t on_x = 0, on_y = 0, both = 0;
         for (size_t k = 0; k < rx.size(); ++k) {
           on_x += rx[k] >= 0.5f;
@@ -797,7 +798,7 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
           // halves of a tube (a cuff's front and back) are sewn to each other, not two fronts.
           auto copy_of_p = [&](int q) {
             return !copies.empty() && copies[static_cast<size_t>(q)] == copies[static_cast<size_t>(p)] &&
-                   boundaries[static_cast<size_t>(q)].is_clockwise() == cw_p;
+                   clockwise[static_cast<size_t>(q)] == cw_p;
           };
           const bool x_wins = copy_of_p(qx) != copy_of_p(qy) ? !copy_of_p(qx) : cw_x == cw_p;
           competitions.push_back({x_wins ? x : y, x_wins ? y : x, 2.0});
