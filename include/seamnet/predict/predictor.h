@@ -58,7 +58,7 @@ struct TwinOptions {
   /// sleeve pairs given to the other half 159 → 11 of 410 (docs/RESULTS.md "Session 11").
   bool by_loop_direction = true;
   /// With by_loop_direction, twins whose loops run opposite ways may differ this much in perimeter
-  /// and in area (a sleeve's back half is often 4–7 % smaller in area than its front half). gcd val,
+  /// and in area (a sleeve's back half can be several per cent smaller in area than its front half). gcd val,
   /// anonymised, up to interchangeable panels: 0.03 / 0.06 / 0.10 / 0.15 / 0.25 / 0.5 / 1.0 gave
   /// point F1 0.9225 / 0.9251 / 0.9256 / 0.9260 / 0.9268 / 0.9264 / 0.9256 (docs/RESULTS.md "Session 13").
   double loop_tolerance = 0.25;
