@@ -36,6 +36,8 @@ void run_raster(const RasterArgs& a) {
   if (g.augmentation.angle_rad != 0 || g.augmentation.mirrored || g.augmentation.scale != 1)
     std::cout << "augmentation: rotation " << g.augmentation.angle_rad * 57.29577951308232 << " deg, mirrored "
               << (g.augmentation.mirrored ? "yes" : "no") << ", scale " << g.augmentation.scale << "\n";
+  if (g.augmentation.panels_mirrored > 0)
+    std::cout << "augmentation: " << g.augmentation.panels_mirrored << " panels mirrored on their own\n";
 }
 
 }  // namespace
@@ -48,6 +50,9 @@ void add_raster_options(CLI::App* cmd, raster::GarmentInputOptions& o) {
   cmd->add_flag("--rotate", o.augment.rotate, "Augment: random in-plane rotation of the whole garment");
   cmd->add_option("--max-rotation-deg", o.augment.max_rotation_deg, "Rotation range ± (degrees)")->capture_default_str();
   cmd->add_flag("--mirror", o.augment.mirror, "Augment: mirror the whole garment with probability 1/2");
+  cmd->add_option("--mirror-each", o.augment.mirror_each,
+                  "Augment: mirror each panel on its own with this probability (mirror twins together)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--scale", o.augment.scale, "Augment: random scale change");
   cmd->add_option("--max-scale-change", o.augment.max_scale_change, "Scale factor range 1 ± c")->capture_default_str();
   cmd->add_flag("--jitter", o.augment.jitter, "Augment: Gaussian jitter of the boundary junctions");

@@ -1235,6 +1235,13 @@ torch::Tensor front_back_by_loop_direction(const torch::Tensor& probs, const Pat
   return out;
 }
 
+bool loops_follow_garmentcode(const Pattern& pattern) {
+  if (!pattern.garmentcode_loops) return false;
+  bool cw = false, ccw = false;
+  for (const Panel& panel : pattern.panels) (panel.signed_area() < 0 ? cw : ccw) = true;
+  return cw && ccw;
+}
+
 Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle) const {
   torch::NoGradGuard no_grad;
   Prediction out;
@@ -1262,8 +1269,8 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
   }
   // GarmentCode's loop directions (fronts counter-clockwise, backs drawn mirrored) decide between
   // copies and twins that differ only in them, and between a front and a back label; not for DXF
-  // or SVG input (their readers clear garmentcode_loops).
-  const bool loops = pattern.garmentcode_loops;
+  // or SVG input (their readers clear garmentcode_loops), nor for a file whose loops all run one way.
+  const bool loops = loops_follow_garmentcode(pattern);
   if (loops && options_.labels_by_loop_direction) label_probs = front_back_by_loop_direction(label_probs, pattern);
   out.connectivity.assign(static_cast<size_t>(n), std::vector<double>(static_cast<size_t>(n), 0.0));
   // Labels: interchangeable panels (identical inputs, e.g. the two cuffs) are decided together.

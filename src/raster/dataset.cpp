@@ -634,7 +634,8 @@ std::string options_to_json(const GarmentInputOptions& o) {
   j["augment"] = {{"rotate", o.augment.rotate}, {"max_rotation_deg", o.augment.max_rotation_deg},
                   {"mirror", o.augment.mirror}, {"scale", o.augment.scale},
                   {"max_scale_change", o.augment.max_scale_change}, {"jitter", o.augment.jitter},
-                  {"jitter_cm", o.augment.jitter_cm}, {"seed", o.augment.seed}};
+                  {"jitter_cm", o.augment.jitter_cm}, {"mirror_each", o.augment.mirror_each},
+                  {"seed", o.augment.seed}};
   j["quantisation"] = {{"tangent", "int8, value*127"}, {"distance", "uint8, value*255"}};
   return j.dump();
 }

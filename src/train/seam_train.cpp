@@ -222,8 +222,14 @@ std::vector<Stage1View> stage1_views(const std::string& topology_model, const st
   nn::TopologyNet net = nn::load_topology_net(topology_model, &meta);
   net->eval();
   const json m = json::parse(meta, nullptr, false);
-  const json want = json::parse(raster_options_json, nullptr, false);
-  SEAMNET_CHECK(m.is_object() && m.contains("raster") && m["raster"] == want,
+  // Augmentation is how the training copies were drawn, not how inference rasterises: a model
+  // trained on a plain cache reads an augmented cache's garments the same way.
+  auto without_augment = [](json j) {
+    if (j.is_object()) j.erase("augment");
+    return j;
+  };
+  const json want = without_augment(json::parse(raster_options_json, nullptr, false));
+  SEAMNET_CHECK(m.is_object() && m.contains("raster") && without_augment(m["raster"]) == want,
                 topology_model << ": trained on other raster options ("
                                << (m.is_object() && m.contains("raster") ? m["raster"].dump() : std::string("none recorded"))
                                << ") than the cache (" << raster_options_json << ")");

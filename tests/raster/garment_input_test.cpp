@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <numeric>
+#include <set>
 
 #include "seamnet/io/garmentcode.h"
 #include "seamnet/raster/dataset.h"
@@ -279,6 +280,54 @@ TEST(RasterGarment, MirroredGarmentFlipsPairSines) {
     EXPECT_NEAR(m.panels[i].raster.descriptors.area_cm2, plain.panels[i].raster.descriptors.area_cm2, 1e-9);
     EXPECT_EQ(m.panels[i].segments.size(), plain.panels[i].segments.size());
   }
+}
+
+// Per-panel mirroring (mirror_each): a panel flipped on its own keeps its size, its image is the
+// mirror image, and its targets stay on its boundary. Mirror twins flip together (the draw is keyed
+// by shape), so a left and a right piece never become two copies of one side.
+TEST(RasterGarment, PanelsMirroredOnTheirOwnFlipTheirImagesAndTwinsTogether) {
+  Pattern p = read_garmentcode(kFixture);
+  GarmentInputOptions all;
+  all.augment.mirror_each = 1.0;
+  GarmentInput m = build_garment_input(p, all), plain = build_garment_input(p);
+  EXPECT_EQ(m.augmentation.panels_mirrored, m.panel_count());
+  EXPECT_FALSE(m.augmentation.mirrored);
+  for (int i = 0; i < m.panel_count(); ++i) {
+    EXPECT_NEAR(m.panels[i].raster.descriptors.perimeter_cm, plain.panels[i].raster.descriptors.perimeter_cm, 1e-9);
+    EXPECT_NEAR(m.panels[i].raster.descriptors.area_cm2, plain.panels[i].raster.descriptors.area_cm2, 1e-9);
+    const int r = m.panels[i].raster.res_px;
+    const float* a = m.panels[i].raster.channel(kMask);
+    const float* b = plain.panels[i].raster.channel(kMask);
+    int differ = 0, on = 0;
+    for (int y = 0; y < r; ++y)
+      for (int x = 0; x < r; ++x) {
+        on += b[y * r + x] > 0;
+        differ += a[y * r + x] != b[y * r + (r - 1 - x)];
+      }
+    EXPECT_LT(differ, on / 50) << "panel " << i;
+  }
+  for (const SeamTarget& t : m.targets.seams) {
+    std::vector<uint8_t> img = seam_image(m, t);
+    const PanelRaster& pr = m.panels[t.panel].raster;
+    for (size_t q = 0; q < img.size(); ++q)
+      if (img[q]) ASSERT_EQ(pr.channel(kBoundary)[q], 1.0f);
+  }
+
+  Pattern twins;
+  twins.panels = {testing_patterns::polygon("left", {{0, 0}, {10, 0}, {3, 8}}),
+                  testing_patterns::polygon("right", {{0, 0}, {-10, 0}, {-3, 8}})};
+  GarmentInputOptions half;
+  half.targets = false;
+  half.augment.mirror_each = 0.5;
+  std::set<int> counts;
+  for (uint64_t seed = 0; seed < 32; ++seed) {
+    half.augment.seed = seed;
+    GarmentInput g = build_garment_input(twins, half);
+    counts.insert(g.augmentation.panels_mirrored);
+    // Still mirror images of each other: never two equal masks.
+    EXPECT_FALSE(same_floats(g.panels[0].raster.channels, g.panels[1].raster.channels)) << "seed " << seed;
+  }
+  EXPECT_EQ(counts, (std::set<int>{0, 2}));
 }
 
 TEST(RasterGarment, TargetsCanBeSwitchedOff) {

@@ -386,6 +386,18 @@ TEST(FrontBackByLoopDirection, MergesFrontAndBackIntoTheLabelTheLoopNames) {
   EXPECT_THROW(front_back_by_loop_direction(torch::zeros({3, kNumLabels}), p), Error);
 }
 
+TEST(LoopsFollowGarmentCode, OnlyGarmentCodeFilesWithLoopsBothWays) {
+  namespace tp = testing_patterns;
+  Pattern p;
+  p.panels = {tp::rect("front", 0, 0, 10, 10), tp::rect("back", 0, 0, 10, 10, /*clockwise=*/true)};
+  EXPECT_TRUE(loops_follow_garmentcode(p));
+  p.garmentcode_loops = false;  // DXF, SVG, the 2021 dialect
+  EXPECT_FALSE(loops_follow_garmentcode(p));
+  Pattern one_way;
+  one_way.panels = {tp::rect("front", 0, 0, 10, 10), tp::rect("back", 0, 0, 10, 10)};
+  EXPECT_FALSE(loops_follow_garmentcode(one_way));
+}
+
 TEST(AssignInterchangeable, LoopDirectionsPickTheCopy) {
   // The same two halves and four cuffs with loop directions: half 0 and cuffs 3, 5 clockwise (as
   // GarmentCode draws back pieces), half 1 and cuffs 2, 4 counter-clockwise. Each half (equal

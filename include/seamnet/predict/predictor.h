@@ -264,6 +264,13 @@ struct SampleRun {
 /// way). Only meaningful for Pattern::garmentcode_loops.
 torch::Tensor front_back_by_loop_direction(const torch::Tensor& probs, const Pattern& pattern);
 
+/// Whether the pattern's loop directions carry GarmentCode's convention (fronts counter-clockwise,
+/// backs drawn mirrored, clockwise): a GarmentCode JSON file (Pattern::garmentcode_loops) whose
+/// panels run both ways. A file with every loop one way was drawn by another convention (every
+/// piece as seen from outside, as the 2021 templates and CAD do), and its loops decide nothing:
+/// the loop-direction rules would call every torso piece a front.
+bool loops_follow_garmentcode(const Pattern& pattern);
+
 /// The runs of samples with prob ≥ threshold at least min_run_cm long (samples spacing_cm apart),
 /// in boundary order from the first sample off; none when every sample is on.
 std::vector<SampleRun> runs_above(const std::vector<float>& prob, double threshold, double spacing_cm,
