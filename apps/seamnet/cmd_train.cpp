@@ -35,6 +35,11 @@ void register_train_topology(CLI::App& train) {
   t->add_option("--max-minutes", o->max_minutes, "stop after the epoch that passes this wall time");
   t->add_option("--train-limit", o->train_limit, "use only the first N training garments");
   t->add_option("--val-limit", o->val_limit, "use only the first N validation garments");
+  t->add_option("--epoch-size", o->epoch_size, "garments drawn per epoch (0: every training garment once)")
+      ->check(CLI::NonNegativeNumber);
+  t->add_option("--init", o->init_model, "start from this topology model's weights (fresh optimiser and schedule)")
+      ->check(CLI::ExistingFile);
+  t->add_flag("--keep-epochs", o->keep_epochs, "also write each epoch's weights to <out stem>.epoch<N>.pt");
   t->add_option("--width-mult", *width, "CNN width multiplier")->capture_default_str();
   t->add_option("--depth-mult", *depth, "CNN depth multiplier")->capture_default_str();
   t->add_option("--hidden-dim", *hidden, "graph attention width")->capture_default_str();

@@ -1,5 +1,7 @@
 #include "seamnet/train/checkpoint.h"
 
+#include <filesystem>
+
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
 #include "seamnet/nn/archive.h"
@@ -55,6 +57,11 @@ TrainState load_checkpoint(const std::string& path, const std::string& format, c
 
 void set_learning_rate(torch::optim::AdamW& opt, double lr) {
   for (auto& group : opt.param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
+}
+
+std::string epoch_model_path(const std::string& out, int64_t epoch) {
+  const std::filesystem::path p(out);
+  return (p.parent_path() / (p.stem().string() + ".epoch" + std::to_string(epoch) + p.extension().string())).string();
 }
 
 }  // namespace seamnet::train

@@ -289,12 +289,6 @@ constexpr const char* kCheckpointFormat = "seamnet.seam_train.checkpoint";
 
 double val_score(const SeamMetrics::Scores& s) { return s.arc_dice - s.overlap_ratio; }
 
-/// "models/seam.pt", 7 -> "models/seam.epoch7.pt".
-std::string epoch_model_path(const std::string& out, int64_t epoch) {
-  fs::path p(out);
-  return (p.parent_path() / (p.stem().string() + ".epoch" + std::to_string(epoch) + p.extension().string())).string();
-}
-
 }  // namespace
 
 SeamTrainResult train_seam(const SeamTrainOptions& o) {

@@ -175,6 +175,18 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
 
   torch::manual_seed(o.seed);
   nn::TopologyNet net(o.net);
+  json init_meta;
+  const bool resuming = o.resume && fs::exists(ckpt_path);
+  if (!o.init_model.empty() && !resuming) {
+    std::string meta;
+    nn::TopologyNet init = nn::load_topology_net(o.init_model, &meta);
+    const std::string have = nn::topology_net_options_to_json(init->options), want = nn::topology_net_options_to_json(o.net);
+    SEAMNET_CHECK(have == want, o.init_model << ": its network options " << have << " differ from the requested " << want
+                                             << " (pass the same widths and ablation flags)");
+    net = init;
+    init_meta = {{"model", o.init_model}, {"trained", json::parse(meta, nullptr, false).value("trained", json())}};
+    if (o.progress) std::cerr << "starting from the weights of " << o.init_model << "\n";
+  }
   torch::optim::AdamW opt(net->parameters(), torch::optim::AdamWOptions(o.lr).weight_decay(o.weight_decay));
   TrainState st;
   if (o.resume && fs::exists(ckpt_path)) {
@@ -188,7 +200,9 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
               "val_f1", "val_thr", "val_precision", "val_recall", "val_map", "seconds"},
              o.resume && st.epoch > 0);
 
-  const int64_t total_steps = (static_cast<int64_t>(train.size()) + o.batch - 1) / o.batch * o.epochs;
+  const int64_t epoch_garments = o.epoch_size > 0 ? std::min<int64_t>(o.epoch_size, train.size())
+                                                  : static_cast<int64_t>(train.size());
+  const int64_t total_steps = (epoch_garments + o.batch - 1) / o.batch * o.epochs;
   TopologyTrainResult result;
   result.best_score = st.best_score;
   result.best_epoch = static_cast<int>(st.best_epoch);
@@ -196,7 +210,7 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
 
   for (int64_t epoch = st.epoch + 1; epoch <= o.epochs; ++epoch) {
     const auto e0 = std::chrono::steady_clock::now();
-    EpochDraw draw = draw_epoch(o.seed, epoch, train.size());
+    EpochDraw draw = draw_epoch(o.seed, epoch, train.size(), epoch_garments);
     net->train();
     double sum_label = 0, sum_conn = 0, sum_cons = 0;
     auto loss_of = [&](int64_t begin, int64_t end) {
@@ -238,18 +252,23 @@ TopologyTrainResult train_topology(const TopologyTrainOptions& o) {
     const double score = val_score(v);
     st.epoch = epoch;
     const bool improved = score > st.best_score;
-    if (improved) {
-      st.best_score = score;
-      st.best_epoch = epoch;
-      result.best = v;
+    if (improved || o.keep_epochs) {
       json meta{{"raster", json::parse(raster_options)},
                 {"connectivity_threshold", v.threshold},
                 {"trained", {{"epoch", epoch},
                              {"seed", o.seed},
                              {"train_garments", train.size()},
+                             {"epoch_garments", epoch_garments},
                              {"val_garments", val.size()},
-                             {"val", scores_summary(v)}}}};
-      nn::save_topology_net(net, o.out, meta.dump());
+                             {"val", scores_summary(v)},
+                             {"init", init_meta}}}};
+      if (improved) {
+        st.best_score = score;
+        st.best_epoch = epoch;
+        result.best = v;
+        nn::save_topology_net(net, o.out, meta.dump());
+      }
+      if (o.keep_epochs) nn::save_topology_net(net, epoch_model_path(o.out, epoch), meta.dump());
     }
     save_checkpoint(ckpt_path, kCheckpointFormat, nn::topology_net_options_to_json(net->options), *net, opt, st);
     const double epoch_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count();

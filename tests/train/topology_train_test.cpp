@@ -105,6 +105,46 @@ TEST(TopologyTrain, EpochsLogBestModelAndResume) {
   }
 }
 
+// A warm start begins from the given weights (zero epochs of a zero learning rate leave them as
+// they were), every epoch's weights are kept with --keep-epochs, --epoch-size draws fewer
+// garments per epoch, and a model with other network options is refused by name.
+TEST(TopologyTrain, WarmStartKeepEpochsAndEpochSize) {
+  const std::string dir = temp_dir("init");
+  TopologyTrainOptions base = tiny_run(dir + "/base.pt");
+  base.epochs = 1;
+  train_topology(base);
+
+  TopologyTrainOptions warm = tiny_run(dir + "/warm.pt");
+  warm.init_model = base.out;
+  warm.lr = 0.0;
+  warm.epochs = 2;
+  warm.keep_epochs = true;
+  warm.epoch_size = 1;
+  const TopologyTrainResult r = train_topology(warm);
+  EXPECT_EQ(r.epochs_done, 2);
+  ASSERT_TRUE(fs::exists(dir + "/warm.epoch1.pt"));
+  ASSERT_TRUE(fs::exists(dir + "/warm.epoch2.pt"));
+  nn::TopologyNet a = nn::load_topology_net(base.out);
+  std::string meta;
+  nn::TopologyNet b = nn::load_topology_net(dir + "/warm.epoch2.pt", &meta);
+  auto pa = a->parameters(), pb = b->parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(torch::equal(pa[i], pb[i])) << i;
+  const nlohmann::json m = nlohmann::json::parse(meta);
+  EXPECT_EQ(m["trained"]["epoch_garments"], 1);
+  EXPECT_EQ(m["trained"]["init"]["model"], base.out);
+
+  TopologyTrainOptions other = tiny_run(dir + "/other.pt");
+  other.init_model = base.out;
+  other.net.use_gnn(false);
+  try {
+    train_topology(other);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("base.pt"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TopologyTrain, SameSeedSameModel) {
   const std::string dir = temp_dir("seed");
   TopologyTrainOptions a = tiny_run(dir + "/a.pt"), b = tiny_run(dir + "/b.pt");

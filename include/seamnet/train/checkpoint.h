@@ -29,4 +29,7 @@ TrainState load_checkpoint(const std::string& path, const std::string& format, c
 /// Sets the learning rate of every parameter group of an AdamW optimizer.
 void set_learning_rate(torch::optim::AdamW& opt, double lr);
 
+/// Where `--keep-epochs` writes an epoch's weights: "models/seam.pt", 7 → "models/seam.epoch7.pt".
+std::string epoch_model_path(const std::string& out, int64_t epoch);
+
 }  // namespace seamnet::train

@@ -56,6 +56,13 @@ struct TopologyTrainOptions {
   int threads = 2;
   bool resume = false;
   int64_t train_limit = 0, val_limit = 0;  ///< > 0: use only the first N garments
+  /// > 0: garments drawn per epoch (a fresh seeded draw each epoch, as `train seam --epoch-size`);
+  /// 0: every training garment once.
+  int64_t epoch_size = 0;
+  /// Start from this topology model's weights (fresh optimiser and schedule); its network options
+  /// must be the requested ones.
+  std::string init_model;
+  bool keep_epochs = false;  ///< also write every epoch's weights to <out stem>.epoch<N>.pt
   /// > 0: stop after the epoch during which this much wall time was spent (the schedule still
   /// assumes `epochs`; pick epochs to fit).
   double max_minutes = 0;
