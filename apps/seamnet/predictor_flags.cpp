@@ -35,6 +35,8 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                "instead of joining a tube's front and back halves (ablation)");
   cmd.add_flag("--no-halves", f.no_halves,
                "CAD input: show the networks symmetric pieces whole instead of as two halves (ablation)");
+  cmd.add_flag("--halves-json", f.halves_json,
+               "input without grain lines (GarmentCode JSON): also show the networks symmetric pieces as two halves");
   cmd.add_flag("--no-neckline-rule", f.no_neckline,
                "CAD input: leave front and back bodices to stage 1 instead of the deeper neckline (ablation)");
 }
@@ -55,6 +57,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.group_candidates = !f.no_groups;
   po.tubes_by_loop_direction = !f.no_tubes;
   po.split_halves = !f.no_halves;
+  po.halves_without_grain = f.halves_json;
   po.front_by_neckline = !f.no_neckline;
 }
 

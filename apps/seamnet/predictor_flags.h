@@ -15,7 +15,8 @@ struct PredictorFlags {
   double resample_cm = 0;
   std::string orientation = "grain";
   bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false,
-       no_close_junctions = false, no_groups = false, no_tubes = false, no_halves = false, no_neckline = false;
+       no_close_junctions = false, no_groups = false, no_tubes = false, no_halves = false, no_neckline = false,
+       halves_json = false;
 };
 
 /// Declares the flags on `cmd`, bound to `f` (which must outlive the parse).

@@ -1066,6 +1066,7 @@ Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) c
     const double turn = grain_turn(input);
     if (std::isfinite(turn)) return predict_turned(input, turn);
   }
+  if (options_.split_halves && options_.halves_without_grain && oracle == nullptr) return predict_turned(input, 0.0);
   return predict_as_given(input, oracle);
 }
 

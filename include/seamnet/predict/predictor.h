@@ -98,6 +98,10 @@ struct PredictorOptions {
   /// map the seams back (split_halves / seams_on_wholes). A piece whose halves stage 1 reads as
   /// skirt panels is left whole (GarmentCode draws skirt panels whole).
   bool split_halves = true;
+  /// With split_halves: also halve symmetric pieces of input without grain lines (GarmentCode
+  /// JSON), as it stands. GarmentCode draws torsos as halves already; other conventions (the 2021
+  /// templates, whole fronts and backs) do not.
+  bool halves_without_grain = false;
   HalvesOptions halves;
   /// With split_halves: when two or more halved pieces read as bodices and their necklines (the
   /// depth of the upper axis crossing below the piece's top) differ by ≥ 1 cm, the deeper ones are
