@@ -92,6 +92,9 @@ void predict_one(const Predictor& predictor, const Args& a, const std::string& i
                     p.turn_deg, p.halved_pieces, p.halved_pieces == 1 ? "" : "s", p.halved_sleeves);
       std::cerr << buf;
     }
+    if (!p.mirrored_panels.empty())
+      std::cerr << " (" << p.mirrored_panels.size() << " piece" << (p.mirrored_panels.size() == 1 ? "" : "s")
+                << " seen mirrored, as GarmentCode draws backs)";
     std::cerr << " → " << json_out << "\n";
     for (const std::string& w : p.warnings) std::cerr << "  warning: " << w << "\n";
   }

@@ -37,6 +37,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                "CAD input: show the networks symmetric pieces whole instead of as two halves (ablation)");
   cmd.add_flag("--halves-json", f.halves_json,
                "input without grain lines (GarmentCode JSON): also show the networks symmetric pieces as two halves");
+  cmd.add_flag("--no-convention", f.no_convention,
+               "input without grain lines drawn by another convention: leave fronts and backs as drawn instead of "
+               "mirroring them to GarmentCode's (backs mirrored) by stage 1's labels (ablation)");
   cmd.add_flag("--no-neckline-rule", f.no_neckline,
                "CAD input: leave front and back bodices to stage 1 instead of the deeper neckline (ablation)");
 }
@@ -58,6 +61,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.tubes_by_loop_direction = !f.no_tubes;
   po.split_halves = !f.no_halves;
   po.halves_without_grain = f.halves_json;
+  po.convention_by_labels = !f.no_convention;
   po.front_by_neckline = !f.no_neckline;
 }
 

@@ -16,7 +16,7 @@ struct PredictorFlags {
   std::string orientation = "grain";
   bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false,
        no_close_junctions = false, no_groups = false, no_tubes = false, no_halves = false, no_neckline = false,
-       halves_json = false;
+       halves_json = false, no_convention = false;
 };
 
 /// Declares the flags on `cmd`, bound to `f` (which must outlive the parse).

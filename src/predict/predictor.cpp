@@ -1067,6 +1067,20 @@ Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) c
     if (std::isfinite(turn)) return predict_turned(input, turn);
   }
   if (options_.split_halves && options_.halves_without_grain && oracle == nullptr) return predict_turned(input, 0.0);
+  if (options_.convention_by_labels && oracle == nullptr && !loops_follow_garmentcode(input)) {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor probs =
+        torch::softmax(stage1(raster::build_garment_input(input, topology_input_)).label_logits, 1);
+    const std::vector<int> flip = pieces_to_mirror(input, probs);
+    if (!flip.empty()) {
+      Pattern normal = input;
+      for (int i : flip) normal.panels[static_cast<size_t>(i)].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
+      normal.garmentcode_loops = false;
+      Prediction out = predict_as_given(normal, nullptr);
+      out.mirrored_panels = flip;
+      return out;
+    }
+  }
   return predict_as_given(input, oracle);
 }
 
@@ -1241,6 +1255,50 @@ bool loops_follow_garmentcode(const Pattern& pattern) {
   bool cw = false, ccw = false;
   for (const Panel& panel : pattern.panels) (panel.signed_area() < 0 ? cw : ccw) = true;
   return cw && ccw;
+}
+
+std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& label_probs, double min_probability) {
+  SEAMNET_CHECK(label_probs.dim() == 2 && label_probs.size(0) == static_cast<int64_t>(pattern.panels.size()) &&
+                    label_probs.size(1) == kNumLabels,
+                "pieces_to_mirror: " << label_probs.sizes() << " for " << pattern.panels.size() << " panels");
+  using L = PanelLabel;
+  const auto [p, top] = label_probs.max(1);
+  const int64_t n = label_probs.size(0);
+  std::vector<int> label(static_cast<size_t>(n), kUnknownLabel);  // stage 1's, where it is sure enough
+  for (int64_t i = 0; i < n; ++i)
+    if (p[i].item<double>() >= min_probability) label[static_cast<size_t>(i)] = static_cast<int>(top[i].item<int64_t>());
+  auto is = [](int l, std::initializer_list<L> ls) {
+    for (L x : ls)
+      if (l == static_cast<int>(x)) return true;
+    return false;
+  };
+  const std::initializer_list<L> fronts{L::kFrontBodice, L::kLeftFrontPants, L::kRightFrontPants},
+      backs{L::kBackBodice, L::kLeftBackPants, L::kRightBackPants},
+      trousers{L::kLeftFrontPants, L::kRightFrontPants, L::kLeftBackPants, L::kRightBackPants};
+  // Trouser pieces: the back ones are the larger (the seat and the longer crotch extension; every
+  // back is ≥ 13 % larger than its front over the pants of both corpora), stage 1 is not sure of it
+  // on backs drawn unmirrored. Used when the pieces' areas split clearly (≥ 8 %).
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  for (int64_t i = 0; i < n; ++i)
+    if (is(label[static_cast<size_t>(i)], trousers)) {
+      const double a = std::fabs(pattern.panels[static_cast<size_t>(i)].signed_area());
+      lo = std::min(lo, a);
+      hi = std::max(hi, a);
+    }
+  const bool by_area = hi > 0 && hi >= 1.08 * lo;
+  std::vector<int> out;
+  for (int64_t i = 0; i < n; ++i) {
+    const int l = label[static_cast<size_t>(i)];
+    const Panel& panel = pattern.panels[static_cast<size_t>(i)];
+    bool front = is(l, fronts), back = is(l, backs);
+    if (by_area && is(l, trousers)) {
+      back = std::fabs(panel.signed_area()) > 0.5 * (lo + hi);
+      front = !back;
+    }
+    const bool cw = panel.signed_area() < 0;
+    if ((front && cw) || (back && !cw)) out.push_back(static_cast<int>(i));
+  }
+  return out;
 }
 
 Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle) const {

@@ -398,6 +398,34 @@ TEST(LoopsFollowGarmentCode, OnlyGarmentCodeFilesWithLoopsBothWays) {
   EXPECT_FALSE(loops_follow_garmentcode(one_way));
 }
 
+// Fronts must run counter-clockwise and backs clockwise (GarmentCode draws backs mirrored): the
+// pieces that run the other way are the ones to mirror. Trouser pieces go by area (the larger are
+// the backs) when it splits them, whatever stage 1 says; pieces stage 1 is unsure of stay.
+TEST(PiecesToMirror, FrontsCounterClockwiseBacksClockwiseTrousersByArea) {
+  namespace tp = testing_patterns;
+  using L = PanelLabel;
+  Pattern p;
+  p.panels = {tp::rect("front", 0, 0, 20, 30),                         // ccw front: stays
+              tp::rect("back", 0, 0, 20, 30),                          // ccw back: mirrored
+              tp::rect("back_cw", 0, 0, 20, 30, /*clockwise=*/true),   // cw back: stays
+              tp::rect("leg_f", 0, 0, 20, 90),                         // ccw, smaller: a front, stays
+              tp::rect("leg_b", 0, 0, 25, 90),                         // ccw, larger: a back, mirrored
+              tp::rect("unsure", 0, 0, 20, 30)};
+  torch::Tensor probs = torch::zeros({6, kNumLabels});
+  auto set = [&](int i, L l, float v) { probs[i][static_cast<int>(l)] = v; };
+  set(0, L::kFrontBodice, 0.9f);
+  set(1, L::kBackBodice, 0.9f);
+  set(2, L::kBackBodice, 0.9f);
+  set(3, L::kLeftBackPants, 0.9f);   // stage 1 says back; the area says front
+  set(4, L::kLeftFrontPants, 0.9f);  // stage 1 says front; the area says back
+  set(5, L::kBackBodice, 0.4f);      // below 0.5
+  EXPECT_EQ(pieces_to_mirror(p, probs), (std::vector<int>{1, 4}));
+  // Trouser pieces of one size: stage 1 decides.
+  p.panels[4] = tp::rect("leg_b", 0, 0, 20, 90);
+  EXPECT_EQ(pieces_to_mirror(p, probs), (std::vector<int>{1, 3}));
+  EXPECT_THROW(pieces_to_mirror(p, torch::zeros({2, kNumLabels})), Error);
+}
+
 TEST(AssignInterchangeable, LoopDirectionsPickTheCopy) {
   // The same two halves and four cuffs with loop directions: half 0 and cuffs 3, 5 clockwise (as
   // GarmentCode draws back pieces), half 1 and cuffs 2, 4 counter-clockwise. Each half (equal

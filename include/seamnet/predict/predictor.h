@@ -102,6 +102,14 @@ struct PredictorOptions {
   /// JSON), as it stands. GarmentCode draws torsos as halves already; other conventions (the 2021
   /// templates, whole fronts and backs) do not.
   bool halves_without_grain = false;
+  /// Input without grain lines whose loops do not follow GarmentCode's convention
+  /// (loops_follow_garmentcode: the 2021 templates, a file with every loop one way): each torso or
+  /// trouser piece that stage 1 reads as a front (p ≥ 0.5) but runs clockwise, or as a back but runs
+  /// counter-clockwise, is mirrored before the networks (pieces_to_mirror), so that the networks
+  /// see backs drawn mirrored as in all their training data. Mirroring keeps the vertex order and
+  /// every arc-length position, so the seams found apply to the input as they are; the loop
+  /// rules stay off for such input.
+  bool convention_by_labels = true;
   HalvesOptions halves;
   /// With split_halves: when two or more halved pieces read as bodices and their necklines (the
   /// depth of the upper axis crossing below the piece's top) differ by ≥ 1 cm, the deeper ones are
@@ -231,6 +239,9 @@ struct Prediction {
   double turn_deg = 0;
   /// Pieces the networks saw as two halves (PredictorOptions::split_halves), of which sleeves.
   int halved_pieces = 0, halved_sleeves = 0;
+  /// Pieces the networks saw mirrored to GarmentCode's drawing convention
+  /// (PredictorOptions::convention_by_labels), by index.
+  std::vector<int> mirrored_panels;
   /// Wall time of the steps (s): inputs + stage 1, stage 2 (seam maps), reconstruction + writer check.
   double seconds_stage1 = 0, seconds_stage2 = 0, seconds_reconstruct = 0;
 };
@@ -274,6 +285,12 @@ torch::Tensor front_back_by_loop_direction(const torch::Tensor& probs, const Pat
 /// piece as seen from outside, as the 2021 templates and CAD do), and its loops decide nothing:
 /// the loop-direction rules would call every torso piece a front.
 bool loops_follow_garmentcode(const Pattern& pattern);
+
+/// PredictorOptions::convention_by_labels: the panels whose stage-1 label (`label_probs`, #N × 12;
+/// top label with p ≥ min_probability) is a front bodice or front trouser piece drawn clockwise,
+/// or a back one drawn counter-clockwise. Trouser pieces are told front from back by area when
+/// their areas differ by ≥ 8 %: the larger ones are the backs.
+std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& label_probs, double min_probability = 0.5);
 
 /// The runs of samples with prob ≥ threshold at least min_run_cm long (samples spacing_cm apart),
 /// in boundary order from the first sample off; none when every sample is on.
