@@ -1072,14 +1072,19 @@ Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) c
     const torch::Tensor probs =
         torch::softmax(stage1(raster::build_garment_input(input, topology_input_)).label_logits, 1);
     const std::vector<int> flip = pieces_to_mirror(input, probs);
-    if (!flip.empty()) {
-      Pattern normal = input;
-      for (int i : flip) normal.panels[static_cast<size_t>(i)].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
-      normal.garmentcode_loops = false;
-      Prediction out = predict_as_given(normal, nullptr);
-      out.mirrored_panels = flip;
-      return out;
+    Pattern normal = input;
+    for (int i : flip) normal.panels[static_cast<size_t>(i)].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
+    normal.garmentcode_loops = false;  // its loops follow GarmentCode's convention only where we made them
+    Prediction out = predict_as_given(normal, nullptr);
+    const std::vector<int> more = pieces_to_mirror_by_seams(normal, out.labels, out.seams);
+    if (!more.empty()) {
+      for (int i : more) normal.panels[static_cast<size_t>(i)].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
+      out = predict_as_given(normal, nullptr);
     }
+    out.mirrored_panels = flip;
+    out.mirrored_panels.insert(out.mirrored_panels.end(), more.begin(), more.end());
+    std::sort(out.mirrored_panels.begin(), out.mirrored_panels.end());
+    return out;
   }
   return predict_as_given(input, oracle);
 }
@@ -1297,6 +1302,44 @@ std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& l
     }
     const bool cw = panel.signed_area() < 0;
     if ((front && cw) || (back && !cw)) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+std::vector<int> pieces_to_mirror_by_seams(const Pattern& pattern, const std::vector<int>& labels,
+                                           const std::vector<Seam>& seams, double min_seam_cm) {
+  using L = PanelLabel;
+  const size_t n = pattern.panels.size();
+  SEAMNET_CHECK(labels.size() == n, "pieces_to_mirror_by_seams: " << labels.size() << " labels for " << n << " panels");
+  auto is = [&](size_t i, std::initializer_list<L> ls) {
+    for (L x : ls)
+      if (labels[i] == static_cast<int>(x)) return true;
+    return false;
+  };
+  auto seed = [&](size_t i) {
+    return is(i, {L::kFrontBodice, L::kBackBodice, L::kLeftFrontPants, L::kRightFrontPants, L::kLeftBackPants,
+                  L::kRightBackPants});
+  };
+  auto follower = [&](size_t i) { return is(i, {L::kLeftSleeve, L::kRightSleeve, L::kCollar, L::kWaistband}); };
+  std::vector<double> best(n, 0.0);
+  std::vector<int> partner(n, -1);
+  for (const Seam& s : seams) {
+    if (s.panel_a < 0 || s.panel_b < 0 || s.panel_a == s.panel_b) continue;
+    const auto a = static_cast<size_t>(s.panel_a), b = static_cast<size_t>(s.panel_b);
+    if (a >= n || b >= n) continue;
+    const double length = 0.5 * (s.a.length_cm + s.b.length_cm);
+    for (auto [f, t] : {std::pair<size_t, size_t>{a, b}, {b, a}})
+      if (follower(f) && seed(t) && length > best[f]) {
+        best[f] = length;
+        partner[f] = static_cast<int>(t);
+      }
+  }
+  std::vector<int> out;
+  for (size_t i = 0; i < n; ++i) {
+    if (partner[i] < 0 || best[i] < min_seam_cm) continue;
+    const bool cw = pattern.panels[i].signed_area() < 0;
+    const bool want_cw = pattern.panels[static_cast<size_t>(partner[i])].signed_area() < 0;
+    if (cw != want_cw) out.push_back(static_cast<int>(i));
   }
   return out;
 }

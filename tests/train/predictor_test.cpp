@@ -426,6 +426,35 @@ TEST(PiecesToMirror, FrontsCounterClockwiseBacksClockwiseTrousersByArea) {
   EXPECT_THROW(pieces_to_mirror(p, torch::zeros({2, kNumLabels})), Error);
 }
 
+// After the torsos: a sleeve half, collar or waistband takes the loop direction of the torso or
+// trouser piece it shares its longest seam with; short seams, seams among followers and pieces
+// of other labels decide nothing.
+TEST(PiecesToMirrorBySeams, FollowersRunAsTheTorsoTheyAreSewnTo) {
+  namespace tp = testing_patterns;
+  using L = PanelLabel;
+  Pattern p;
+  p.panels = {tp::rect("back", 0, 0, 20, 30, /*clockwise=*/true),  // 0 seed, cw
+              tp::rect("front", 0, 0, 20, 30),                       // 1 seed, ccw
+              tp::rect("sleeve_b", 0, 0, 20, 30),                    // 2 ccw, sewn mostly to the back: mirrored
+              tp::rect("sleeve_f", 0, 0, 20, 30),                    // 3 ccw, sewn to the front: stays
+              tp::rect("collar", 0, 0, 20, 5, /*clockwise=*/true),   // 4 cw, sewn 3 cm to the front: too short
+              tp::rect("skirt", 0, 0, 20, 30)};                      // 5 not a follower
+  const std::vector<int> labels = {static_cast<int>(L::kBackBodice), static_cast<int>(L::kFrontBodice),
+                                   static_cast<int>(L::kLeftSleeve), static_cast<int>(L::kLeftSleeve),
+                                   static_cast<int>(L::kCollar), static_cast<int>(L::kBackSkirt)};
+  auto seam = [](int a, int b, double len) {
+    Seam s;
+    s.panel_a = a;
+    s.panel_b = b;
+    s.a.length_cm = s.b.length_cm = len;
+    return s;
+  };
+  const std::vector<Seam> seams = {seam(2, 0, 20), seam(1, 2, 8), seam(3, 1, 20), seam(2, 3, 30),
+                                   seam(4, 1, 3),  seam(5, 0, 30)};
+  EXPECT_EQ(pieces_to_mirror_by_seams(p, labels, seams), (std::vector<int>{2}));
+  EXPECT_THROW(pieces_to_mirror_by_seams(p, {0, 1}, seams), Error);
+}
+
 TEST(AssignInterchangeable, LoopDirectionsPickTheCopy) {
   // The same two halves and four cuffs with loop directions: half 0 and cuffs 3, 5 clockwise (as
   // GarmentCode draws back pieces), half 1 and cuffs 2, 4 counter-clockwise. Each half (equal

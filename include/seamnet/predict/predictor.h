@@ -290,6 +290,15 @@ bool loops_follow_garmentcode(const Pattern& pattern);
 /// top label with p ≥ min_probability) is a front bodice or front trouser piece drawn clockwise,
 /// or a back one drawn counter-clockwise. Trouser pieces are told front from back by area when
 /// their areas differ by ≥ 8 %: the larger ones are the backs.
+
+/// The second step of PredictorOptions::convention_by_labels, after a first prediction on the
+/// pattern with its torso and trouser pieces already drawn as GarmentCode draws them: every piece
+/// labelled sleeve, collar or waistband takes the loop direction of the torso or trouser piece it
+/// shares the longest predicted seam with (≥ min_seam_cm; GarmentCode sews these to torsos and
+/// trousers drawn the same way, 99–100 % of the length in the gcd corpus). Returns the pieces that
+/// run the other way (to be mirrored).
+std::vector<int> pieces_to_mirror_by_seams(const Pattern& pattern, const std::vector<int>& labels,
+                                           const std::vector<Seam>& seams, double min_seam_cm = 5.0);
 std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& label_probs, double min_probability = 0.5);
 
 /// The runs of samples with prob ≥ threshold at least min_run_cm long (samples spacing_cm apart),
