@@ -1075,11 +1075,11 @@ Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) c
     Pattern normal = input;
     for (int i : flip) normal.panels[static_cast<size_t>(i)].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
     normal.garmentcode_loops = false;  // its loops follow GarmentCode's convention only where we made them
-    Prediction out = predict_as_given(normal, nullptr);
+    Prediction out = predict_as_given(normal, nullptr, /*redrawn=*/true);
     const std::vector<int> more = pieces_to_mirror_by_seams(normal, out.labels, out.seams);
     if (!more.empty()) {
       for (int i : more) normal.panels[static_cast<size_t>(i)].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
-      out = predict_as_given(normal, nullptr);
+      out = predict_as_given(normal, nullptr, /*redrawn=*/true);
     }
     out.mirrored_panels = flip;
     out.mirrored_panels.insert(out.mirrored_panels.end(), more.begin(), more.end());
@@ -1344,7 +1344,7 @@ std::vector<int> pieces_to_mirror_by_seams(const Pattern& pattern, const std::ve
   return out;
 }
 
-Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle) const {
+Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle, bool redrawn) const {
   torch::NoGradGuard no_grad;
   Prediction out;
   out.connectivity_threshold = threshold_;
@@ -1373,7 +1373,8 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
   // copies and twins that differ only in them, and between a front and a back label; not for DXF
   // or SVG input (their readers clear garmentcode_loops), nor for a file whose loops all run one way.
   const bool loops = loops_follow_garmentcode(pattern);
-  if (loops && options_.labels_by_loop_direction) label_probs = front_back_by_loop_direction(label_probs, pattern);
+  if ((loops || redrawn) && options_.labels_by_loop_direction)
+    label_probs = front_back_by_loop_direction(label_probs, pattern);
   out.connectivity.assign(static_cast<size_t>(n), std::vector<double>(static_cast<size_t>(n), 0.0));
   // Labels: interchangeable panels (identical inputs, e.g. the two cuffs) are decided together.
   const torch::Tensor lp = label_probs.contiguous();

@@ -199,6 +199,18 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
     [ "$(ls "$TMP"/dxf/*_stitched.svg | wc -l)" -eq "$n_dxf" ] && pass=$((pass + 1)) \
       || { fail=$((fail + 1)); echo "FAIL predict-dxf: not every DXF got a picture"; }
   fi
+  # Trousers of the 2021 dialect drawn as seen from outside: the two backs are shown to the networks
+  # mirrored, as GarmentCode draws them, and come out labelled as backs (skipped without the data).
+  SHARED_PANTS="$DATA/../../../shared/data/pattern-2021/pants_straight_sides.json"
+  if [ -f "$SHARED_PANTS" ]; then
+    check predict-convention 0 "$BIN" predict "$SHARED_PANTS" -o "$TMP/pants.json" -j 1
+    expect_output predict-convention "2 pieces seen mirrored"
+    grep -A1 '"Lback"' "$TMP/pants.json" | grep -q '"label": "pants_[lr]b"' && pass=$((pass + 1)) \
+      || { fail=$((fail + 1)); echo "FAIL predict-convention: Lback not labelled a back trouser piece"; }
+    check predict-no-convention 0 "$BIN" predict "$SHARED_PANTS" -o "$TMP/pants_nc.json" --no-convention -j 1
+    grep -q "seen mirrored" "$TMP/out" && { fail=$((fail + 1)); echo "FAIL predict-no-convention: still redrawn"; } \
+      || pass=$((pass + 1))
+  fi
   check predict-as-read 0 "$BIN" predict "$DATA/dxf/entities_english.dxf" -o "$TMP/asread.json" --orientation as-read -j 1
   check predict-bad-orientation 105 "$BIN" predict "$DATA/dxf/entities_english.dxf" -o "$TMP/badorient.json" --orientation sideways
   expect_output predict-bad-orientation "sideways"

@@ -444,7 +444,10 @@ class Predictor {
   raster::GarmentInputOptions topology_input_, seam_input_;
   nn::TopologyOutput stage1(const raster::GarmentInput& in) const;
   /// The pipeline on the geometry as given (no turn, no halves).
-  Prediction predict_as_given(const Pattern& pattern, const OracleHints* oracle) const;
+  /// `redrawn`: the pattern's torso and trouser pieces were mirrored to GarmentCode's convention
+  /// (convention_by_labels), so their loops name front and back even though the other loop rules
+  /// stay off.
+  Prediction predict_as_given(const Pattern& pattern, const OracleHints* oracle, bool redrawn = false) const;
   /// Turned CAD input: halves where they apply, results on the input's panels.
   Prediction predict_turned(const Pattern& input, double turn_deg) const;
   double threshold_ = 0.5;
