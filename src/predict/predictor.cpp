@@ -1155,6 +1155,7 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
   }
   // Fronts and backs by their necklines.
   const size_t n = input.panels.size();
+  std::vector<int> out_mirrored;
   OracleHints hints;
   std::vector<int> forced(n, kUnknownLabel);
   std::vector<double> forced_confidence(n, 0.0);
@@ -1181,7 +1182,17 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
           is_bodice(forced[static_cast<size_t>(halved.origin[i].whole)]))
         hints.excluded_pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
   const bool any_hint = !hints.labels.empty() || !hints.excluded_pairs.empty();
-  const Prediction h = predict_as_given(halved.pattern, any_hint ? &hints : nullptr);
+  // CAD draws every piece as seen from outside; GarmentCode draws backs mirrored. With
+  // convention_by_labels the halves of the backs are shown mirrored (positions on them unchanged).
+  Pattern shown = halved.pattern;
+  if (options_.convention_by_labels)
+    for (size_t i = 0; i < halved.origin.size(); ++i)
+      if (halved.origin[i].is_half && !halved.origin[i].sleeve &&
+          forced[static_cast<size_t>(halved.origin[i].whole)] == static_cast<int>(PanelLabel::kBackBodice)) {
+        shown.panels[i].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
+        out_mirrored.push_back(halved.origin[i].whole);
+      }
+  const Prediction h = predict_as_given(shown, any_hint ? &hints : nullptr);
   // Back on the input's panels: a piece takes the label of its surer half, a pair the highest
   // probability of its halves' pairs.
   Prediction out;
@@ -1189,6 +1200,9 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
   out.turn_deg = turn_deg;
   out.halved_pieces = halved.split_count;
   out.halved_sleeves = halved.sleeve_count;
+  std::sort(out_mirrored.begin(), out_mirrored.end());
+  out_mirrored.erase(std::unique(out_mirrored.begin(), out_mirrored.end()), out_mirrored.end());
+  out.mirrored_panels = out_mirrored;
   out.labels.assign(n, kUnknownLabel);
   out.label_confidence.assign(n, -1.0);
   out.connectivity.assign(n, std::vector<double>(n, 0.0));
