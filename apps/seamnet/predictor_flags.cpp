@@ -38,7 +38,7 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--halves-json", f.halves_json,
                "input without grain lines (GarmentCode JSON): also show the networks symmetric pieces as two halves");
   cmd.add_flag("--no-convention", f.no_convention,
-               "input without grain lines drawn by another convention: leave fronts and backs as drawn instead of "
+               "input drawn as seen from outside (2021 templates, SVG, CAD): leave fronts and backs as drawn instead of "
                "mirroring them to GarmentCode's (backs mirrored) by stage 1's labels (ablation)");
   cmd.add_flag("--no-neckline-rule", f.no_neckline,
                "CAD input: leave front and back bodices to stage 1 instead of the deeper neckline (ablation)");

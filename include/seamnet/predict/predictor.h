@@ -108,7 +108,8 @@ struct PredictorOptions {
   /// counter-clockwise, is mirrored before the networks (pieces_to_mirror), so that the networks
   /// see backs drawn mirrored as in all their training data. Mirroring keeps the vertex order and
   /// every arc-length position, so the seams found apply to the input as they are; the loop
-  /// rules stay off for such input.
+  /// rules stay off for such input (the front/back labels follow the redrawn loops). On CAD input
+  /// (split_halves) the halves of the pieces the neckline rule calls backs are shown mirrored.
   bool convention_by_labels = true;
   HalvesOptions halves;
   /// With split_halves: when two or more halved pieces read as bodices and their necklines (the
