@@ -1071,15 +1071,21 @@ Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) c
     torch::NoGradGuard no_grad;
     const torch::Tensor probs =
         torch::softmax(stage1(raster::build_garment_input(input, topology_input_)).label_logits, 1);
-    const std::vector<int> flip = pieces_to_mirror(input, probs);
+    const bool by_loops = loops_tell_mirroring(input);
+    const std::vector<int> flip = pieces_to_mirror(input, probs, 0.5, by_loops);
     Pattern normal = input;
-    for (int i : flip) normal.panels[static_cast<size_t>(i)].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
+    std::vector<bool> mirrored(input.panels.size(), false);
+    for (int i : flip) {
+      normal.panels[static_cast<size_t>(i)].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
+      mirrored[static_cast<size_t>(i)] = true;
+    }
     normal.garmentcode_loops = false;  // its loops follow GarmentCode's convention only where we made them
-    Prediction out = predict_as_given(normal, nullptr, /*redrawn=*/true);
-    const std::vector<int> more = pieces_to_mirror_by_seams(normal, out.labels, out.seams);
+    Prediction out = predict_as_given(normal, nullptr, /*redrawn=*/by_loops);
+    const std::vector<int> more = pieces_to_mirror_by_seams(normal, out.labels, out.seams, 5.0,
+                                                            by_loops ? std::vector<bool>() : mirrored);
     if (!more.empty()) {
       for (int i : more) normal.panels[static_cast<size_t>(i)].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
-      out = predict_as_given(normal, nullptr, /*redrawn=*/true);
+      out = predict_as_given(normal, nullptr, /*redrawn=*/by_loops);
     }
     out.mirrored_panels = flip;
     out.mirrored_panels.insert(out.mirrored_panels.end(), more.begin(), more.end());
@@ -1276,7 +1282,17 @@ bool loops_follow_garmentcode(const Pattern& pattern) {
   return cw && ccw;
 }
 
-std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& label_probs, double min_probability) {
+bool loops_tell_mirroring(const Pattern& pattern) {
+  const Json& props = pattern.extra.contains("properties") ? pattern.extra["properties"] : Json();
+  if (props.is_object() && props.contains("source_format") && props["source_format"].is_string()) {
+    const std::string f = props["source_format"].get<std::string>();
+    if (f == "SVG" || f.rfind("DXF", 0) == 0) return false;
+  }
+  return true;
+}
+
+std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& label_probs, double min_probability,
+                                  bool by_loops) {
   SEAMNET_CHECK(label_probs.dim() == 2 && label_probs.size(0) == static_cast<int64_t>(pattern.panels.size()) &&
                     label_probs.size(1) == kNumLabels,
                 "pieces_to_mirror: " << label_probs.sizes() << " for " << pattern.panels.size() << " panels");
@@ -1315,13 +1331,14 @@ std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& l
       front = !back;
     }
     const bool cw = panel.signed_area() < 0;
-    if ((front && cw) || (back && !cw)) out.push_back(static_cast<int>(i));
+    if (by_loops ? (front && cw) || (back && !cw) : back) out.push_back(static_cast<int>(i));
   }
   return out;
 }
 
 std::vector<int> pieces_to_mirror_by_seams(const Pattern& pattern, const std::vector<int>& labels,
-                                           const std::vector<Seam>& seams, double min_seam_cm) {
+                                           const std::vector<Seam>& seams, double min_seam_cm,
+                                           const std::vector<bool>& mirrored) {
   using L = PanelLabel;
   const size_t n = pattern.panels.size();
   SEAMNET_CHECK(labels.size() == n, "pieces_to_mirror_by_seams: " << labels.size() << " labels for " << n << " panels");
@@ -1351,6 +1368,10 @@ std::vector<int> pieces_to_mirror_by_seams(const Pattern& pattern, const std::ve
   std::vector<int> out;
   for (size_t i = 0; i < n; ++i) {
     if (partner[i] < 0 || best[i] < min_seam_cm) continue;
+    if (!mirrored.empty()) {
+      if (mirrored.at(static_cast<size_t>(partner[i])) && !mirrored.at(i)) out.push_back(static_cast<int>(i));
+      continue;
+    }
     const bool cw = pattern.panels[i].signed_area() < 0;
     const bool want_cw = pattern.panels[static_cast<size_t>(partner[i])].signed_area() < 0;
     if (cw != want_cw) out.push_back(static_cast<int>(i));

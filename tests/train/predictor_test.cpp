@@ -393,6 +393,12 @@ TEST(LoopsFollowGarmentCode, OnlyGarmentCodeFilesWithLoopsBothWays) {
   EXPECT_TRUE(loops_follow_garmentcode(p));
   p.garmentcode_loops = false;  // DXF, SVG, the 2021 dialect
   EXPECT_FALSE(loops_follow_garmentcode(p));
+  Pattern svg = p;
+  svg.extra["properties"]["source_format"] = "SVG";
+  EXPECT_FALSE(loops_tell_mirroring(svg));
+  svg.extra["properties"]["source_format"] = "DXF-AAMA";
+  EXPECT_FALSE(loops_tell_mirroring(svg));
+  EXPECT_TRUE(loops_tell_mirroring(p));
   Pattern one_way;
   one_way.panels = {tp::rect("front", 0, 0, 10, 10), tp::rect("back", 0, 0, 10, 10)};
   EXPECT_FALSE(loops_follow_garmentcode(one_way));
@@ -420,6 +426,8 @@ TEST(PiecesToMirror, FrontsCounterClockwiseBacksClockwiseTrousersByArea) {
   set(4, L::kLeftFrontPants, 0.9f);  // stage 1 says front; the area says back
   set(5, L::kBackBodice, 0.4f);      // below 0.5
   EXPECT_EQ(pieces_to_mirror(p, probs), (std::vector<int>{1, 4}));
+  // Loops that tell nothing (SVG, converted DXF): every back is mirrored, whatever its loop.
+  EXPECT_EQ(pieces_to_mirror(p, probs, 0.5, /*by_loops=*/false), (std::vector<int>{1, 2, 4}));
   // Trouser pieces of one size: stage 1 decides.
   p.panels[4] = tp::rect("leg_b", 0, 0, 20, 90);
   EXPECT_EQ(pieces_to_mirror(p, probs), (std::vector<int>{1, 3}));
@@ -452,6 +460,11 @@ TEST(PiecesToMirrorBySeams, FollowersRunAsTheTorsoTheyAreSewnTo) {
   const std::vector<Seam> seams = {seam(2, 0, 20), seam(1, 2, 8), seam(3, 1, 20), seam(2, 3, 30),
                                    seam(4, 1, 3),  seam(5, 0, 30)};
   EXPECT_EQ(pieces_to_mirror_by_seams(p, labels, seams), (std::vector<int>{2}));
+  // Loops that tell nothing: a follower is mirrored when its torso was (here the back, 0).
+  const std::vector<bool> mirrored = {true, false, false, false, false, false};
+  EXPECT_EQ(pieces_to_mirror_by_seams(p, labels, seams, 5.0, mirrored), (std::vector<int>{2}));
+  const std::vector<bool> none(6, false);
+  EXPECT_TRUE(pieces_to_mirror_by_seams(p, labels, seams, 5.0, none).empty());
   EXPECT_THROW(pieces_to_mirror_by_seams(p, {0, 1}, seams), Error);
 }
 

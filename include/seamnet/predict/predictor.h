@@ -298,9 +298,21 @@ bool loops_follow_garmentcode(const Pattern& pattern);
 /// shares the longest predicted seam with (≥ min_seam_cm; GarmentCode sews these to torsos and
 /// trousers drawn the same way, 99–100 % of the length in the gcd corpus). Returns the pieces that
 /// run the other way (to be mirrored).
+/// With `mirrored` (per panel, or empty): for input whose loops tell nothing (loops_tell_mirroring
+/// false), a follower is to be mirrored when the torso or trouser piece it is sewn to was mirrored,
+/// instead of comparing loop directions.
 std::vector<int> pieces_to_mirror_by_seams(const Pattern& pattern, const std::vector<int>& labels,
-                                           const std::vector<Seam>& seams, double min_seam_cm = 5.0);
-std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& label_probs, double min_probability = 0.5);
+                                           const std::vector<Seam>& seams, double min_seam_cm = 5.0,
+                                           const std::vector<bool>& mirrored = {});
+/// `by_loops` false (loops_tell_mirroring: SVG, or JSON converted from SVG or DXF, whose loops run
+/// whichever way the file drew them, every piece seen from outside): every back is mirrored and no
+/// front, whatever its loop.
+std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& label_probs, double min_probability = 0.5,
+                                  bool by_loops = true);
+
+/// Whether a loop's direction tells a mirrored piece from one seen from outside: GarmentCode JSON
+/// (either dialect), not SVG or JSON converted from SVG or DXF (properties.source_format).
+bool loops_tell_mirroring(const Pattern& pattern);
 
 /// The runs of samples with prob ≥ threshold at least min_run_cm long (samples spacing_cm apart),
 /// in boundary order from the first sample off; none when every sample is on.
