@@ -343,12 +343,7 @@ Pattern parse_garmentcode(const std::string& text, const std::string& source, co
   }
   // Loop directions carry GarmentCode's front/back convention only in its current dialect, and not
   // in files seamnet converted from DXF or SVG (their properties name the source format).
-  out.garmentcode_loops = out.dialect == Dialect::kGarmentCode;
-  if (out.extra.contains("properties") && out.extra["properties"].is_object() &&
-      out.extra["properties"].contains("source_format") && out.extra["properties"]["source_format"].is_string()) {
-    const std::string f = out.extra["properties"]["source_format"].get<std::string>();
-    if (f.rfind("DXF", 0) == 0 || f == "SVG") out.garmentcode_loops = false;
-  }
+  out.garmentcode_loops = out.dialect == Dialect::kGarmentCode && !from_cad_or_svg(out);
   return out;
 }
 

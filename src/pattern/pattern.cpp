@@ -64,6 +64,20 @@ Pattern mirrored(const Pattern& pattern) {
   return out;
 }
 
+Pattern with_panels_mirrored(const Pattern& pattern, const std::vector<int>& which) {
+  Pattern out = pattern;
+  for (int i : which) out.panels.at(static_cast<size_t>(i)).transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
+  return out;
+}
+
+bool from_cad_or_svg(const Pattern& pattern) {
+  if (!pattern.extra.contains("properties")) return false;
+  const Json& props = pattern.extra["properties"];
+  if (!props.is_object() || !props.contains("source_format") || !props["source_format"].is_string()) return false;
+  const std::string f = props["source_format"].get<std::string>();
+  return f == "SVG" || f.rfind("DXF", 0) == 0;
+}
+
 Pattern anonymised(const Pattern& pattern, uint64_t seed, std::vector<int>* original) {
   const int n = static_cast<int>(pattern.panels.size());
   std::vector<int> order(static_cast<size_t>(n));

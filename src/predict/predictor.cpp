@@ -1055,6 +1055,28 @@ bool is_skirt(int label) {
   return label == static_cast<int>(PanelLabel::kFrontSkirt) || label == static_cast<int>(PanelLabel::kBackSkirt);
 }
 
+bool label_in(int label, std::initializer_list<PanelLabel> labels) {
+  for (PanelLabel l : labels)
+    if (label == static_cast<int>(l)) return true;
+  return false;
+}
+
+// The pieces whose drawing convention GarmentCode fixes (fronts as seen from outside, backs
+// mirrored), and those sewn to them the same way (convention_by_labels).
+bool is_front_piece(int l) {
+  return label_in(l, {PanelLabel::kFrontBodice, PanelLabel::kLeftFrontPants, PanelLabel::kRightFrontPants});
+}
+bool is_back_piece(int l) {
+  return label_in(l, {PanelLabel::kBackBodice, PanelLabel::kLeftBackPants, PanelLabel::kRightBackPants});
+}
+bool is_trouser_piece(int l) {
+  return label_in(l, {PanelLabel::kLeftFrontPants, PanelLabel::kRightFrontPants, PanelLabel::kLeftBackPants,
+                      PanelLabel::kRightBackPants});
+}
+bool is_follower_piece(int l) {
+  return label_in(l, {PanelLabel::kLeftSleeve, PanelLabel::kRightSleeve, PanelLabel::kCollar, PanelLabel::kWaistband});
+}
+
 bool is_bodice(int label) {
   return label == static_cast<int>(PanelLabel::kFrontBodice) || label == static_cast<int>(PanelLabel::kBackBodice);
 }
@@ -1073,18 +1095,17 @@ Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) c
         torch::softmax(stage1(raster::build_garment_input(input, topology_input_)).label_logits, 1);
     const bool by_loops = loops_tell_mirroring(input);
     const std::vector<int> flip = pieces_to_mirror(input, probs, 0.5, by_loops);
-    Pattern normal = input;
-    std::vector<bool> mirrored(input.panels.size(), false);
-    for (int i : flip) {
-      normal.panels[static_cast<size_t>(i)].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
-      mirrored[static_cast<size_t>(i)] = true;
-    }
+    Pattern normal = with_panels_mirrored(input, flip);
     normal.garmentcode_loops = false;  // its loops follow GarmentCode's convention only where we made them
     Prediction out = predict_as_given(normal, nullptr, /*redrawn=*/by_loops);
-    const std::vector<int> more = pieces_to_mirror_by_seams(normal, out.labels, out.seams, 5.0,
-                                                            by_loops ? std::vector<bool>() : mirrored);
+    std::vector<bool> mirrored;  // per panel, for input whose loops tell nothing
+    if (!by_loops) {
+      mirrored.assign(input.panels.size(), false);
+      for (int i : flip) mirrored[static_cast<size_t>(i)] = true;
+    }
+    const std::vector<int> more = pieces_to_mirror_by_seams(normal, out.labels, out.seams, 5.0, mirrored);
     if (!more.empty()) {
-      for (int i : more) normal.panels[static_cast<size_t>(i)].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
+      normal = with_panels_mirrored(normal, more);
       out = predict_as_given(normal, nullptr, /*redrawn=*/by_loops);
     }
     out.mirrored_panels = flip;
@@ -1190,15 +1211,15 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
   const bool any_hint = !hints.labels.empty() || !hints.excluded_pairs.empty();
   // CAD draws every piece as seen from outside; GarmentCode draws backs mirrored. With
   // convention_by_labels the halves of the backs are shown mirrored (positions on them unchanged).
-  Pattern shown = halved.pattern;
+  std::vector<int> back_halves;
   if (options_.convention_by_labels)
     for (size_t i = 0; i < halved.origin.size(); ++i)
       if (halved.origin[i].is_half && !halved.origin[i].sleeve &&
           forced[static_cast<size_t>(halved.origin[i].whole)] == static_cast<int>(PanelLabel::kBackBodice)) {
-        shown.panels[i].transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
+        back_halves.push_back(static_cast<int>(i));
         out_mirrored.push_back(halved.origin[i].whole);
       }
-  const Prediction h = predict_as_given(shown, any_hint ? &hints : nullptr);
+  const Prediction h = predict_as_given(with_panels_mirrored(halved.pattern, back_halves), any_hint ? &hints : nullptr);
   // Back on the input's panels: a piece takes the label of its surer half, a pair the highest
   // probability of its halves' pairs.
   Prediction out;
@@ -1282,40 +1303,24 @@ bool loops_follow_garmentcode(const Pattern& pattern) {
   return cw && ccw;
 }
 
-bool loops_tell_mirroring(const Pattern& pattern) {
-  const Json& props = pattern.extra.contains("properties") ? pattern.extra["properties"] : Json();
-  if (props.is_object() && props.contains("source_format") && props["source_format"].is_string()) {
-    const std::string f = props["source_format"].get<std::string>();
-    if (f == "SVG" || f.rfind("DXF", 0) == 0) return false;
-  }
-  return true;
-}
+bool loops_tell_mirroring(const Pattern& pattern) { return !from_cad_or_svg(pattern); }
 
 std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& label_probs, double min_probability,
                                   bool by_loops) {
   SEAMNET_CHECK(label_probs.dim() == 2 && label_probs.size(0) == static_cast<int64_t>(pattern.panels.size()) &&
                     label_probs.size(1) == kNumLabels,
                 "pieces_to_mirror: " << label_probs.sizes() << " for " << pattern.panels.size() << " panels");
-  using L = PanelLabel;
   const auto [p, top] = label_probs.max(1);
   const int64_t n = label_probs.size(0);
   std::vector<int> label(static_cast<size_t>(n), kUnknownLabel);  // stage 1's, where it is sure enough
   for (int64_t i = 0; i < n; ++i)
     if (p[i].item<double>() >= min_probability) label[static_cast<size_t>(i)] = static_cast<int>(top[i].item<int64_t>());
-  auto is = [](int l, std::initializer_list<L> ls) {
-    for (L x : ls)
-      if (l == static_cast<int>(x)) return true;
-    return false;
-  };
-  const std::initializer_list<L> fronts{L::kFrontBodice, L::kLeftFrontPants, L::kRightFrontPants},
-      backs{L::kBackBodice, L::kLeftBackPants, L::kRightBackPants},
-      trousers{L::kLeftFrontPants, L::kRightFrontPants, L::kLeftBackPants, L::kRightBackPants};
   // Trouser pieces: the back ones are the larger (the seat and the longer crotch extension; every
   // back is ≥ 13 % larger than its front over the pants of both corpora), stage 1 is not sure of it
   // on backs drawn unmirrored. Used when the pieces' areas split clearly (≥ 8 %).
   double lo = std::numeric_limits<double>::infinity(), hi = 0;
   for (int64_t i = 0; i < n; ++i)
-    if (is(label[static_cast<size_t>(i)], trousers)) {
+    if (is_trouser_piece(label[static_cast<size_t>(i)])) {
       const double a = std::fabs(pattern.panels[static_cast<size_t>(i)].signed_area());
       lo = std::min(lo, a);
       hi = std::max(hi, a);
@@ -1325,8 +1330,8 @@ std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& l
   for (int64_t i = 0; i < n; ++i) {
     const int l = label[static_cast<size_t>(i)];
     const Panel& panel = pattern.panels[static_cast<size_t>(i)];
-    bool front = is(l, fronts), back = is(l, backs);
-    if (by_area && is(l, trousers)) {
+    bool front = is_front_piece(l), back = is_back_piece(l);
+    if (by_area && is_trouser_piece(l)) {
       back = std::fabs(panel.signed_area()) > 0.5 * (lo + hi);
       front = !back;
     }
@@ -1339,19 +1344,10 @@ std::vector<int> pieces_to_mirror(const Pattern& pattern, const torch::Tensor& l
 std::vector<int> pieces_to_mirror_by_seams(const Pattern& pattern, const std::vector<int>& labels,
                                            const std::vector<Seam>& seams, double min_seam_cm,
                                            const std::vector<bool>& mirrored) {
-  using L = PanelLabel;
   const size_t n = pattern.panels.size();
   SEAMNET_CHECK(labels.size() == n, "pieces_to_mirror_by_seams: " << labels.size() << " labels for " << n << " panels");
-  auto is = [&](size_t i, std::initializer_list<L> ls) {
-    for (L x : ls)
-      if (labels[i] == static_cast<int>(x)) return true;
-    return false;
-  };
-  auto seed = [&](size_t i) {
-    return is(i, {L::kFrontBodice, L::kBackBodice, L::kLeftFrontPants, L::kRightFrontPants, L::kLeftBackPants,
-                  L::kRightBackPants});
-  };
-  auto follower = [&](size_t i) { return is(i, {L::kLeftSleeve, L::kRightSleeve, L::kCollar, L::kWaistband}); };
+  auto seed = [&](size_t i) { return is_front_piece(labels[i]) || is_back_piece(labels[i]); };
+  auto follower = [&](size_t i) { return is_follower_piece(labels[i]); };
   std::vector<double> best(n, 0.0);
   std::vector<int> partner(n, -1);
   for (const Seam& s : seams) {

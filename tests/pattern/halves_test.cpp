@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <cmath>
 
 #include "test_patterns.h"
@@ -218,6 +220,22 @@ TEST(Mirrored, ReflectsAcrossYAndKeepsVertexOrderAndLengths) {
     EXPECT_NO_THROW(validate_panel(b));
   }
   EXPECT_LT((m.panels[1].marks.grain_line[1] - Vec2(-3, 9)).norm(), 1e-12);
+  // Only the panels asked for: the same reflection, the others untouched.
+  const Pattern one = with_panels_mirrored(p, {1});
+  EXPECT_EQ(one.panels[0].vertices, p.panels[0].vertices);
+  EXPECT_EQ(one.panels[1].vertices, m.panels[1].vertices);
+  EXPECT_THROW(with_panels_mirrored(p, {2}), std::out_of_range);
+}
+
+TEST(FromCadOrSvg, NamedByTheSourceFormat) {
+  Pattern p;
+  EXPECT_FALSE(from_cad_or_svg(p));
+  p.extra["properties"]["source_format"] = "SVG";
+  EXPECT_TRUE(from_cad_or_svg(p));
+  p.extra["properties"]["source_format"] = "DXF-ASTM";
+  EXPECT_TRUE(from_cad_or_svg(p));
+  p.extra["properties"]["source_format"] = "GarmentCode";
+  EXPECT_FALSE(from_cad_or_svg(p));
 }
 
 }  // namespace

@@ -103,6 +103,11 @@ Pattern rotated(const Pattern& pattern, double angle_deg);
 /// The same pattern reflected x ↦ −x in each panel's frame (vertex order kept, so every loop runs
 /// the other way round; lengths and arc-length positions unchanged).
 Pattern mirrored(const Pattern& pattern);
+/// The panels `which` reflected x ↦ −x each in its own frame, as `mirrored` does for all.
+Pattern with_panels_mirrored(const Pattern& pattern, const std::vector<int>& which);
+/// Whether the pattern was read from, or converted from, a DXF or SVG file
+/// (properties.source_format "DXF-…" or "SVG"): its loops run as that file drew them.
+bool from_cad_or_svg(const Pattern& pattern);
 
 /// The pattern as the held-out evaluations give it (`eval stitches --anonymise`): panels in an
 /// order shuffled by `seed`, named panel_0, panel_1, … in that order, without the `label` fields
