@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "seamnet/pattern/pattern.h"
+#include "seamnet/seams/seam.h"
 
 namespace seamnet::testing_patterns {
 
@@ -47,6 +48,19 @@ inline Panel curved_panel(const std::string& name) {
   Vec2 a(0, 0), b(10, 0), c(10, 10), d(0, 10);
   return make_panel(name, {Curve::line(a, b), Curve::quadratic(b, {12, 5}, c),
                            Curve::cubic(c, {7, 12}, {3, 8}, d), Curve::arc_through(d, a, 6.0, false, true)});
+}
+
+/// A seam of panel pa's [a0, a0 + la] with panel pb's [b0, b0 + lb].
+inline Seam make_seam(int pa, double a0, double la, int pb, double b0, double lb, bool reversed = true,
+                      double confidence = 1.0) {
+  Seam s;
+  s.panel_a = pa;
+  s.panel_b = pb;
+  s.a = {a0, la};
+  s.b = {b0, lb};
+  s.reversed = reversed;
+  s.confidence = confidence;
+  return s;
 }
 
 }  // namespace seamnet::testing_patterns

@@ -135,11 +135,6 @@ void register_eval(CLI::App& app) {
   st->add_option("--drop-over-gathering", po.reconstruct.drop_over_gathering,
                  "reconstruction: drop matched clusters whose lengths differ > 3x (true/false; --oracle: only when given)")
       ->capture_default_str();
-  st->add_option("--min-seam-confidence", po.reconstruct.min_seam_confidence,
-                 "reconstruction: drop seams below this confidence (--oracle: only when given)")
-      ->capture_default_str();
-  st->add_option("--map-threshold", po.reconstruct.threshold, "reconstruction: a boundary sample is sewn when its map value reaches this")
-      ->capture_default_str();
   st->add_flag("--mirror-average", po.mirror_average, "average both networks' readings with those of the mirror image");
   st->add_option("--consistent-rounds", po.consistent_rounds, "exclusive samples keep a pair's two sides consistent, in up to N rounds (0: per panel)")->capture_default_str();
   st->add_option("--consistent-keep", po.consistent_keep_fraction, "consistent exclusive samples: share of a side's claim a pair must keep")->capture_default_str();
@@ -172,7 +167,7 @@ void register_eval(CLI::App& app) {
     if (opts.oracle && !po.matcher_model.empty())
       opts.oracle_reconstruct.matcher = std::make_shared<ClusterMatcher>(load_cluster_matcher(po.matcher_model));
     if (st->count("--drop-over-gathering")) opts.oracle_reconstruct.drop_over_gathering = po.reconstruct.drop_over_gathering;
-    if (st->count("--min-seam-confidence")) opts.oracle_reconstruct.min_seam_confidence = po.reconstruct.min_seam_confidence;
+    if (st->count("--min-seam-confidence")) opts.oracle_reconstruct.min_seam_confidence = a->flags.min_seam_confidence;
     if (a->oracle_labels && opts.anonymise_seed >= 0)
       throw Error("--oracle-labels reads the labels from the panel names, which --anonymise removes: use one of them");
     if (!opts.oracle) {

@@ -95,6 +95,11 @@ void predict_one(const Predictor& predictor, const Args& a, const std::string& i
     if (!p.mirrored_panels.empty())
       std::cerr << " (" << p.mirrored_panels.size() << " piece" << (p.mirrored_panels.size() == 1 ? "" : "s")
                 << " seen mirrored, as GarmentCode draws backs)";
+    if (p.scale != 1.0) {
+      char buf[120];
+      std::snprintf(buf, sizeof buf, " (read at %.2f× its size: at its own, panels were left unsewn)", p.scale);
+      std::cerr << buf;
+    }
     std::cerr << " → " << json_out << "\n";
     for (const std::string& w : p.warnings) std::cerr << "  warning: " << w << "\n";
   }

@@ -7,6 +7,14 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
       ->capture_default_str();
   cmd.add_option("--max-partners", f.max_partners, "candidate pairs: at most this many partners per panel (0: no cap)")
       ->capture_default_str();
+  cmd.add_option("--min-seam-confidence", f.min_seam_confidence,
+                 "seams whose confidence (mean map value of both sides × the pair's stage-1 probability) is lower are "
+                 "dropped")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd.add_option("--map-threshold", f.map_threshold, "a boundary sample is sewn where its seam map is at least this")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd.add_option("--resample-cm", f.resample_cm, "resample boundaries into straight pieces of this length first");
   cmd.add_option("--orientation", f.orientation,
                  "grain: turn the pattern so grain lines (DXF) stand vertical, the way stage 1 is surer of; "
@@ -40,6 +48,15 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-convention", f.no_convention,
                "input drawn as seen from outside (2021 templates, SVG, CAD): leave fronts and backs as drawn instead of "
                "mirroring them to GarmentCode's (backs mirrored) by stage 1's labels (ablation)");
+  cmd.add_flag("--no-unsewn-whole", f.no_unsewn_whole,
+               "CAD input: keep the halves reading even where it leaves halved pieces without any seam, instead of "
+               "reading those pieces again whole (ablation)");
+  cmd.add_flag("--no-rescale", f.no_rescale,
+               "read the pattern at its own size only, even where panels come out unsewn (instead of also at 1.3x and "
+               "0.8x, keeping the reading with the fewest unsewn panels) (ablation)");
+  cmd.add_flag("--no-mirror-seams", f.no_mirror_seams,
+               "leave a seam between two symmetric pieces without its mirror image where stage 2 found only one "
+               "side (ablation)");
   cmd.add_flag("--no-neckline-rule", f.no_neckline,
                "CAD input: leave front and back bodices to stage 1 instead of the deeper neckline (ablation)");
 }
@@ -48,6 +65,8 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.connectivity_threshold = f.threshold;
   po.max_partners = f.max_partners;
   po.resample_cm = f.resample_cm;
+  po.reconstruct.min_seam_confidence = f.min_seam_confidence;
+  po.reconstruct.threshold = f.map_threshold;
   po.orientation = f.orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
   po.resolve_twins = !f.no_twins;
   po.twins.by_loop_direction = !f.no_loop_direction;
@@ -63,6 +82,9 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.halves_without_grain = f.halves_json;
   po.convention_by_labels = !f.no_convention;
   po.front_by_neckline = !f.no_neckline;
+  po.mirror_seams = !f.no_mirror_seams;
+  if (f.no_rescale) po.rescale_factors.clear();
+  po.unsewn_halves_whole = !f.no_unsewn_whole;
 }
 
 }  // namespace seamnet::cli

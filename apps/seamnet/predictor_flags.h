@@ -13,10 +13,12 @@ struct PredictorFlags {
   double threshold = PredictorOptions().connectivity_threshold;
   int max_partners = PredictorOptions().max_partners;
   double resample_cm = 0;
+  double min_seam_confidence = PredictorOptions().reconstruct.min_seam_confidence;
+  double map_threshold = PredictorOptions().reconstruct.threshold;
   std::string orientation = "grain";
   bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false,
        no_close_junctions = false, no_groups = false, no_tubes = false, no_halves = false, no_neckline = false,
-       halves_json = false, no_convention = false;
+       halves_json = false, no_convention = false, no_mirror_seams = false, no_unsewn_whole = false, no_rescale = false;
 };
 
 /// Declares the flags on `cmd`, bound to `f` (which must outlive the parse).

@@ -64,6 +64,21 @@ Pattern mirrored(const Pattern& pattern) {
   return out;
 }
 
+Pattern scaled(const Pattern& pattern, double factor) {
+  Pattern out = pattern;
+  for (Panel& p : out.panels) {
+    auto tf = [&](Vec2& v) { v *= factor; };
+    for (Vec2& v : p.vertices) tf(v);
+    for (Edge& e : p.edges) e.curve = e.curve.transformed(factor, 0.0, Vec2::Zero());
+    for (Vec2& v : p.marks.notches) tf(v);
+    for (Vec2& v : p.marks.drill_holes) tf(v);
+    for (auto& line : p.marks.internal_lines)
+      for (Vec2& v : line) tf(v);
+    for (Vec2& v : p.marks.grain_line) tf(v);
+  }
+  return out;
+}
+
 Pattern with_panels_mirrored(const Pattern& pattern, const std::vector<int>& which) {
   Pattern out = pattern;
   for (int i : which) out.panels.at(static_cast<size_t>(i)).transform(0.0, Vec2::Zero(), /*mirror_x=*/true);

@@ -1083,7 +1083,64 @@ bool is_bodice(int label) {
 
 }  // namespace
 
+namespace {
+
+/// symmetry_axes without the panels stage 1 reads as sleeves: a one-piece sleeve is symmetric but
+/// lies off the body's midline, and a file may give one sleeve piece for both arms.
+std::vector<double> midline_axes(const Pattern& pattern, const std::vector<int>& labels, const SymmetryOptions& options) {
+  std::vector<double> axes = symmetry_axes(pattern, options);
+  for (size_t i = 0; i < axes.size() && i < labels.size(); ++i)
+    if (labels[i] == static_cast<int>(PanelLabel::kLeftSleeve) || labels[i] == static_cast<int>(PanelLabel::kRightSleeve))
+      axes[i] = std::numeric_limits<double>::quiet_NaN();
+  return axes;
+}
+
+/// Per panel: true when no seam touches it.
+std::vector<bool> unsewn_panels(const std::vector<Seam>& seams, size_t n) {
+  std::vector<bool> unsewn(n, true);
+  for (const Seam& s : seams) {
+    if (s.panel_a >= 0 && static_cast<size_t>(s.panel_a) < n) unsewn[static_cast<size_t>(s.panel_a)] = false;
+    if (s.panel_b >= 0 && static_cast<size_t>(s.panel_b) < n) unsewn[static_cast<size_t>(s.panel_b)] = false;
+  }
+  return unsewn;
+}
+
+}  // namespace
+
 Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) const {
+  Prediction best = predict_at_scale(input, oracle);
+  if (oracle != nullptr || options_.rescale_factors.empty() || input.panels.size() < 2) return best;
+  auto unsewn_count = [&](const Prediction& p) {
+    const std::vector<bool> u = unsewn_panels(p.seams, input.panels.size());
+    return std::count(u.begin(), u.end(), true);
+  };
+  auto fewest = unsewn_count(best);
+  double s1 = best.seconds_stage1, s2 = best.seconds_stage2, s3 = best.seconds_reconstruct;
+  for (double k : options_.rescale_factors) {
+    if (fewest == 0) break;
+    if (!(k > 0) || k == 1.0) continue;
+    Prediction p = predict_at_scale(scaled(input, k), nullptr);
+    s1 += p.seconds_stage1;
+    s2 += p.seconds_stage2;
+    s3 += p.seconds_reconstruct;
+    for (Seam& s : p.seams) {
+      s.a = {s.a.start_cm / k, s.a.length_cm / k};
+      s.b = {s.b.start_cm / k, s.b.length_cm / k};
+    }
+    const auto u = unsewn_count(p);
+    if (u < fewest) {
+      fewest = u;
+      p.scale = k;
+      best = std::move(p);
+    }
+  }
+  best.seconds_stage1 = s1;
+  best.seconds_stage2 = s2;
+  best.seconds_reconstruct = s3;
+  return best;
+}
+
+Prediction Predictor::predict_at_scale(const Pattern& input, const OracleHints* oracle) const {
   if (options_.orientation == Orientation::kGrain) {
     const double turn = grain_turn(input);
     if (std::isfinite(turn)) return predict_turned(input, turn);
@@ -1147,7 +1204,8 @@ std::vector<int> bodices_by_neckline(const Pattern& upright, const HalvedPattern
   return out;
 }
 
-Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) const {
+
+Prediction Predictor::predict_turned(const Pattern& input, double turn_deg, const std::vector<bool>& keep_whole) const {
   const Pattern turned = rotated(input, turn_deg);
   torch::NoGradGuard no_grad;
   HalvedPattern halved;
@@ -1156,13 +1214,15 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
     half_probs = torch::softmax(stage1(raster::build_garment_input(halved.pattern, topology_input_)).label_logits, 1);
   };
   if (options_.split_halves) {
-    halved = split_halves(turned, options_.halves);
+    HalvesOptions first = options_.halves;
+    if (!keep_whole.empty()) first.keep_whole = keep_whole;
+    halved = split_halves(turned, first);
     if (halved.split_count > 0) {
       // Stage 1 on the halves: pieces it reads as skirt panels stay whole.
       read_halves();
       const torch::Tensor top = std::get<1>(half_probs.max(1));
-      HalvesOptions again = options_.halves;
-      again.keep_whole.assign(input.panels.size(), false);
+      HalvesOptions again = first;
+      again.keep_whole.resize(input.panels.size(), false);
       bool any = false;
       for (size_t i = 0; i < halved.origin.size(); ++i)
         if (halved.origin[i].is_half && is_skirt(top[static_cast<int64_t>(i)].item<int>())) {
@@ -1178,6 +1238,16 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
   if (halved.split_count == 0) {
     Prediction out = predict_as_given(turned, nullptr);
     out.turn_deg = turn_deg;
+    if (options_.front_by_neckline && options_.split_halves) {
+      // Whole bodices (read whole after their halves came out unsewn) are told apart by their
+      // necklines too: the halves they would have been cut into give the depth.
+      const HalvedPattern probe = split_halves(turned, options_.halves);
+      std::vector<int> probe_labels;
+      for (const HalfOrigin& o : probe.origin) probe_labels.push_back(out.labels[static_cast<size_t>(o.whole)]);
+      const std::vector<int> forced = bodices_by_neckline(turned, probe, probe_labels);
+      for (size_t w = 0; w < forced.size(); ++w)
+        if (forced[w] != kUnknownLabel) out.labels[w] = forced[w];
+    }
     return out;
   }
   // Fronts and backs by their necklines.
@@ -1255,10 +1325,35 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg) cons
       out.candidate_pairs.push_back(p);
   }
   for (const std::string& w : h.warnings) out.warnings.push_back(on_wholes(w, halved, input));
-  out.seams = writable_seams(input, seams_on_wholes(halved, input, h.seams), out.warnings);
+  std::vector<Seam> wholes = seams_on_wholes(halved, input, h.seams);
+  if (options_.mirror_seams) {
+    // Positions on the turned pattern are positions on the input (a turn keeps arc length).
+    const std::vector<Boundary> boundaries = make_boundaries(turned);
+    if (complete_by_symmetry(wholes, turned, boundaries, midline_axes(turned, out.labels, options_.symmetry),
+                             options_.symmetry) > 0)
+      classify_seams(wholes, turned, boundaries);
+  }
+  out.seams = writable_seams(input, std::move(wholes), out.warnings);
   out.seconds_stage1 = h.seconds_stage1;
   out.seconds_stage2 = h.seconds_stage2;
   out.seconds_reconstruct = h.seconds_reconstruct;
+  if (options_.unsewn_halves_whole && keep_whole.empty()) {
+    const std::vector<bool> unsewn = unsewn_panels(out.seams, n);
+    std::vector<bool> whole(n, false);
+    bool any = false;
+    for (const HalfOrigin& o : halved.origin)
+      if (o.is_half && unsewn[static_cast<size_t>(o.whole)]) any = whole[static_cast<size_t>(o.whole)] = true;
+    if (any) {
+      Prediction again = predict_turned(input, turn_deg, whole);
+      const std::vector<bool> still = unsewn_panels(again.seams, n);
+      if (std::count(still.begin(), still.end(), true) < std::count(unsewn.begin(), unsewn.end(), true)) {
+        again.seconds_stage1 += out.seconds_stage1;
+        again.seconds_stage2 += out.seconds_stage2;
+        again.seconds_reconstruct += out.seconds_reconstruct;
+        return again;
+      }
+    }
+  }
   return out;
 }
 
@@ -1580,6 +1675,9 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     added += split_ring_tails(rec.seams, torso, sleeve, boundaries, options_.ring_tail);
   }
   if (options_.close_junctions) added += close_junctions(rec.seams, boundaries, options_.junction_closure);
+  if (options_.mirror_seams)
+    added += complete_by_symmetry(rec.seams, pattern, boundaries, midline_axes(pattern, out.labels, options_.symmetry),
+                                  options_.symmetry);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams.

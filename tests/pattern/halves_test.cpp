@@ -137,12 +137,7 @@ TEST(MirrorAsymmetry, IsZeroForAMirrorImageAndGrowsWithTheDefect) {
 }
 
 Seam seam(int pa, double sa, double la, int pb, double sb, double lb) {
-  Seam s;
-  s.panel_a = pa;
-  s.panel_b = pb;
-  s.a = {sa, la};
-  s.b = {sb, lb};
-  return s;
+  return testing_patterns::make_seam(pa, sa, la, pb, sb, lb);
 }
 
 TEST(SeamsOnWholes, MapsPositionsDropsTheFoldAndJoinsHalvesIntoSelfStitches) {
@@ -225,6 +220,25 @@ TEST(Mirrored, ReflectsAcrossYAndKeepsVertexOrderAndLengths) {
   EXPECT_EQ(one.panels[0].vertices, p.panels[0].vertices);
   EXPECT_EQ(one.panels[1].vertices, m.panels[1].vertices);
   EXPECT_THROW(with_panels_mirrored(p, {2}), std::out_of_range);
+}
+
+TEST(Scaled, ScalesGeometryMarksAndLengths) {
+  Pattern p;
+  p.panels = {front(), testing_patterns::curved_panel("curved")};
+  p.panels[0].marks.notches = {Vec2(20, 10)};
+  const Pattern s = scaled(p, 1.5);
+  for (size_t i = 0; i < p.panels.size(); ++i) {
+    const Panel &a = p.panels[i], &b = s.panels[i];
+    ASSERT_EQ(a.vertices.size(), b.vertices.size());
+    for (size_t k = 0; k < a.vertices.size(); ++k) EXPECT_LT((b.vertices[k] - 1.5 * a.vertices[k]).norm(), 1e-12);
+    for (size_t k = 0; k < a.edges.size(); ++k) {
+      EXPECT_NEAR(b.edges[k].curve.length(), 1.5 * a.edges[k].curve.length(), 1e-9);
+      EXPECT_LT((b.edges[k].curve.point(0.3) - 1.5 * a.edges[k].curve.point(0.3)).norm(), 1e-9);
+    }
+    EXPECT_NEAR(b.signed_area(), 2.25 * a.signed_area(), 1e-9);
+    EXPECT_NO_THROW(validate_panel(b));
+  }
+  EXPECT_LT((s.panels[0].marks.notches[0] - Vec2(30, 15)).norm(), 1e-12);
 }
 
 TEST(FromCadOrSvg, NamedByTheSourceFormat) {

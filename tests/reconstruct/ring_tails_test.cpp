@@ -12,14 +12,7 @@ using testing_patterns::rect;
 using testing_patterns::square;
 
 Seam seam(int pa, double a0, double la, int pb, double b0, double lb, bool reversed) {
-  Seam s;
-  s.panel_a = pa;
-  s.panel_b = pb;
-  s.a = {a0, la};
-  s.b = {b0, lb};
-  s.reversed = reversed;
-  s.confidence = 0.9;
-  return s;
+  return testing_patterns::make_seam(pa, a0, la, pb, b0, lb, reversed, 0.9);
 }
 
 // Panels 0 = T1, 1 = T2, 2 = H1, 3 = H2 (40 cm squares, loops 160 cm). The ring: S1 sews T1

@@ -108,6 +108,7 @@ TEST_F(PredictorTest, CadPiecesAreSeenUprightAndAsHalvesButReportedWhole) {
   o.connectivity_threshold = 0.0;
   o.self_pair_min_confidence = 0.0;
   o.reconstruct.min_seam_confidence = 0.0;
+  o.unsewn_halves_whole = false;  // the untrained nets may leave the halves unsewn: see below
   const Predictor predictor(o);
   Pattern p;
   // A symmetric body piece lying on its side (top toward +x) and a band.
@@ -131,6 +132,29 @@ TEST_F(PredictorTest, CadPiecesAreSeenUprightAndAsHalvesButReportedWhole) {
   const Prediction as_read = Predictor(plain).predict(p);
   EXPECT_EQ(as_read.turn_deg, 0.0);
   EXPECT_EQ(as_read.halved_pieces, 0);
+
+  // Halved pieces left unsewn are read again whole; that reading is kept only when it leaves
+  // fewer pieces unsewn than the halves reading.
+  PredictorOptions retry = o;
+  retry.unsewn_halves_whole = true;
+  retry.rescale_factors.clear();
+  auto unsewn = [](const Prediction& q, size_t n) {
+    std::vector<bool> sewn(n, false);
+    for (const Seam& s : q.seams) sewn[static_cast<size_t>(s.panel_a)] = sewn[static_cast<size_t>(s.panel_b)] = true;
+    return std::count(sewn.begin(), sewn.end(), false);
+  };
+  PredictorOptions halves_only = retry;
+  halves_only.unsewn_halves_whole = false;
+  const Prediction first = Predictor(halves_only).predict(p);
+  const Prediction second = Predictor(retry).predict(p);
+  EXPECT_EQ(first.halved_pieces, 1);
+  EXPECT_LE(unsewn(second, 2), unsewn(first, 2));
+  if (unsewn(second, 2) == unsewn(first, 2)) {
+    EXPECT_EQ(second.halved_pieces, 1);
+  } else {
+    EXPECT_EQ(second.halved_pieces, 0);  // read whole
+  }
+  EXPECT_NO_THROW(apply_seams(p, second.seams));
 }
 
 // Mirror averaging: a mirror-symmetric garment reads the same either way, so averaging changes

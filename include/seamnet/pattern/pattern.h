@@ -103,6 +103,9 @@ Pattern rotated(const Pattern& pattern, double angle_deg);
 /// The same pattern reflected x ↦ −x in each panel's frame (vertex order kept, so every loop runs
 /// the other way round; lengths and arc-length positions unchanged).
 Pattern mirrored(const Pattern& pattern);
+/// The same pattern `factor` times larger (each panel about its local origin): arc-length
+/// positions scale by `factor`, the loop order is kept.
+Pattern scaled(const Pattern& pattern, double factor);
 /// The panels `which` reflected x ↦ −x each in its own frame, as `mirrored` does for all.
 Pattern with_panels_mirrored(const Pattern& pattern, const std::vector<int>& which);
 /// Whether the pattern was read from, or converted from, a DXF or SVG file

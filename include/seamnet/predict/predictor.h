@@ -27,6 +27,7 @@
 #include "seamnet/raster/garment_input.h"
 #include "seamnet/reconstruct/reconstruct.h"
 #include "seamnet/reconstruct/ring_tails.h"
+#include "seamnet/reconstruct/symmetry.h"
 
 namespace seamnet {
 
@@ -98,6 +99,10 @@ struct PredictorOptions {
   /// map the seams back (split_halves / seams_on_wholes). A piece whose halves stage 1 reads as
   /// skirt panels is left whole (GarmentCode draws skirt panels whole).
   bool split_halves = true;
+  /// With split_halves: when halved pieces come out with no seam at all, the pattern is read
+  /// again with those pieces whole, and that reading is kept when it leaves fewer pieces unsewn
+  /// (a racer-back tank top's halves look like nothing GarmentCode has; docs/RESULTS.md "Session 15").
+  bool unsewn_halves_whole = true;
   /// With split_halves: also halve symmetric pieces of input without grain lines (GarmentCode
   /// JSON), as it stands. GarmentCode draws torsos as halves already; other conventions (the 2021
   /// templates, whole fronts and backs) do not.
@@ -175,6 +180,17 @@ struct PredictorOptions {
   /// docs/RESULTS.md ("Session 12").
   bool close_junctions = true;
   JunctionClosureOptions junction_closure;
+  /// Mirror completion (complete_by_symmetry, reconstruct/symmetry.h): a seam between two
+  /// symmetric panels (or a dart on one) gets its mirror image where that is still free.
+  /// Measured in docs/RESULTS.md ("Session 15").
+  bool mirror_seams = true;
+  SymmetryOptions symmetry;
+  /// The networks know GarmentCode's adult sizes: when a reading leaves panels without any seam,
+  /// the pattern is read again at each of these scales, and the reading that leaves the fewest
+  /// panels unsewn is kept (the original on a tie). A child-sized T-shirt (the 2021 tee, 43 cm
+  /// wide) reads as trousers and a skirt at its own size. Empty: never. docs/RESULTS.md
+  /// ("Session 15").
+  std::vector<double> rescale_factors{1.3, 0.8};
   /// Before exclusive samples, a stretch that two twin partners claim goes to the pair whose sides
   /// have equal lengths (resolve_twin_claims). Measured in docs/RESULTS.md ("Session 7: twin claims
   /// decided by length").
@@ -243,6 +259,8 @@ struct Prediction {
   /// Pieces the networks saw mirrored to GarmentCode's drawing convention
   /// (PredictorOptions::convention_by_labels), by index.
   std::vector<int> mirrored_panels;
+  /// The scale the kept reading saw the pattern at (PredictorOptions::rescale_factors; 1: as given).
+  double scale = 1.0;
   /// Wall time of the steps (s): inputs + stage 1, stage 2 (seam maps), reconstruction + writer check.
   double seconds_stage1 = 0, seconds_stage2 = 0, seconds_reconstruct = 0;
 };
@@ -461,8 +479,11 @@ class Predictor {
   /// (convention_by_labels), so their loops name front and back even though the other loop rules
   /// stay off.
   Prediction predict_as_given(const Pattern& pattern, const OracleHints* oracle, bool redrawn = false) const;
-  /// Turned CAD input: halves where they apply, results on the input's panels.
-  Prediction predict_turned(const Pattern& input, double turn_deg) const;
+  /// predict without PredictorOptions::rescale_factors.
+  Prediction predict_at_scale(const Pattern& pattern, const OracleHints* oracle) const;
+  /// Turned CAD input: halves where they apply, results on the input's panels. `keep_whole`
+  /// (per input panel, or empty): pieces shown whole whatever their shape.
+  Prediction predict_turned(const Pattern& input, double turn_deg, const std::vector<bool>& keep_whole = {}) const;
   double threshold_ = 0.5;
 };
 
