@@ -54,6 +54,8 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-rescale", f.no_rescale,
                "read the pattern at its own size only, even where panels come out unsewn (instead of also at 1.3x and "
                "0.8x, keeping the reading with the fewest unsewn panels) (ablation)");
+  cmd.add_flag("--no-mirror-twins", f.no_mirror_twins,
+               "mirror completion between midline pieces only, not between a left piece and its right (ablation)");
   cmd.add_flag("--no-mirror-seams", f.no_mirror_seams,
                "leave a seam between two symmetric pieces without its mirror image where stage 2 found only one "
                "side (ablation)");
@@ -83,6 +85,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.convention_by_labels = !f.no_convention;
   po.front_by_neckline = !f.no_neckline;
   po.mirror_seams = !f.no_mirror_seams;
+  po.symmetry.twins = !f.no_mirror_twins;
   if (f.no_rescale) po.rescale_factors.clear();
   po.unsewn_halves_whole = !f.no_unsewn_whole;
 }

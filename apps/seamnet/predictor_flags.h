@@ -18,7 +18,7 @@ struct PredictorFlags {
   std::string orientation = "grain";
   bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false,
        no_close_junctions = false, no_groups = false, no_tubes = false, no_halves = false, no_neckline = false,
-       halves_json = false, no_convention = false, no_mirror_seams = false, no_unsewn_whole = false, no_rescale = false;
+       halves_json = false, no_convention = false, no_mirror_seams = false, no_unsewn_whole = false, no_mirror_twins = false, no_rescale = false;
 };
 
 /// Declares the flags on `cmd`, bound to `f` (which must outlive the parse).

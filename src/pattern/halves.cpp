@@ -102,9 +102,9 @@ void lay_as_sleeve(Panel& half, bool right) { half.transform(-0.5 * M_PI, Vec2::
 
 }  // namespace
 
-double mirror_asymmetry_cm(const Panel& panel, double axis_x) {
-  const Boundary b(panel);
-  std::vector<Vec2> outline = b.polyline(0.02);
+double mirror_distance_cm(const Panel& from, const Panel& to, double axis_x, const Vec2& shift) {
+  const Boundary b(from), t(to);
+  std::vector<Vec2> outline = t.polyline(0.02);
   // Dense exports (tens of thousands of points) are thinned: the measure is a mean, and the
   // cost is samples × outline points.
   constexpr size_t kMaxOutline = 4000;
@@ -117,13 +117,17 @@ double mirror_asymmetry_cm(const Panel& panel, double axis_x) {
   const int n = std::clamp(static_cast<int>(b.length() / 0.5), 64, 1000);
   double sum = 0;
   for (const Vec2& p : b.sample_uniform(n)) {
-    const Vec2 m(2 * axis_x - p.x(), p.y());
+    const Vec2 m = Vec2(2 * axis_x - p.x(), p.y()) + shift;
     double best = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i + 1 < outline.size(); ++i) best = std::min(best, segment_distance(m, outline[i], outline[i + 1]));
     best = std::min(best, segment_distance(m, outline.back(), outline.front()));
     sum += best;
   }
   return sum / n;
+}
+
+double mirror_asymmetry_cm(const Panel& panel, double axis_x) {
+  return mirror_distance_cm(panel, panel, axis_x, Vec2::Zero());
 }
 
 HalvedPattern split_halves(const Pattern& pattern, const HalvesOptions& options) {

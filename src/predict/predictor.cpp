@@ -1085,14 +1085,13 @@ bool is_bodice(int label) {
 
 namespace {
 
-/// symmetry_axes without the panels stage 1 reads as sleeves: a one-piece sleeve is symmetric but
-/// lies off the body's midline, and a file may give one sleeve piece for both arms.
-std::vector<double> midline_axes(const Pattern& pattern, const std::vector<int>& labels, const SymmetryOptions& options) {
-  std::vector<double> axes = symmetry_axes(pattern, options);
-  for (size_t i = 0; i < axes.size() && i < labels.size(); ++i)
-    if (labels[i] == static_cast<int>(PanelLabel::kLeftSleeve) || labels[i] == static_cast<int>(PanelLabel::kRightSleeve))
-      axes[i] = std::numeric_limits<double>::quiet_NaN();
-  return axes;
+/// Per panel: stage 1 reads it as a sleeve, so it lies off the body's midline even when it is
+/// symmetric (a file may give one sleeve piece for both arms).
+std::vector<bool> sleeves(const std::vector<int>& labels) {
+  std::vector<bool> out;
+  for (int l : labels)
+    out.push_back(l == static_cast<int>(PanelLabel::kLeftSleeve) || l == static_cast<int>(PanelLabel::kRightSleeve));
+  return out;
 }
 
 /// Per panel: true when no seam touches it.
@@ -1329,7 +1328,7 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg, cons
   if (options_.mirror_seams) {
     // Positions on the turned pattern are positions on the input (a turn keeps arc length).
     const std::vector<Boundary> boundaries = make_boundaries(turned);
-    if (complete_by_symmetry(wholes, turned, boundaries, midline_axes(turned, out.labels, options_.symmetry),
+    if (complete_by_symmetry(wholes, boundaries, mirror_images(turned, boundaries, sleeves(out.labels), options_.symmetry),
                              options_.symmetry) > 0)
       classify_seams(wholes, turned, boundaries);
   }
@@ -1676,7 +1675,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
   }
   if (options_.close_junctions) added += close_junctions(rec.seams, boundaries, options_.junction_closure);
   if (options_.mirror_seams)
-    added += complete_by_symmetry(rec.seams, pattern, boundaries, midline_axes(pattern, out.labels, options_.symmetry),
+    added += complete_by_symmetry(rec.seams, boundaries, mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry),
                                   options_.symmetry);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);
   out.warnings = std::move(rec.warnings);

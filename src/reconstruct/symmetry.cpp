@@ -8,19 +8,6 @@
 #include "seamnet/pattern/halves.h"
 
 namespace seamnet {
-namespace {
-
-Vec2 mirrored(const Vec2& p, double axis_x) { return Vec2(2 * axis_x - p.x(), p.y()); }
-
-/// The mirror image of side x of a panel with axis axis_x: reflection reverses the direction, so
-/// the image runs forward from the image of x's end to the image of its start.
-BoundaryInterval mirror_side(const BoundaryInterval& x, const Boundary& b, double axis_x) {
-  const double q0 = nearest_position(b, mirrored(b.point_at(x.start_cm + x.length_cm), axis_x));
-  const double q1 = nearest_position(b, mirrored(b.point_at(x.start_cm), axis_x));
-  return {q0, b.forward_distance(q0, q1)};
-}
-
-}  // namespace
 
 std::vector<double> symmetry_axes(const Pattern& pattern, const SymmetryOptions& options) {
   std::vector<double> axes;
@@ -63,9 +50,53 @@ double nearest_position(const Boundary& boundary, const Vec2& p) {
   return boundary.wrap(best_s);
 }
 
-int complete_by_symmetry(std::vector<Seam>& seams, const Pattern& pattern, const std::vector<Boundary>& boundaries,
-                         const std::vector<double>& axes, const SymmetryOptions& options) {
-  auto symmetric = [&](int i) { return i >= 0 && static_cast<size_t>(i) < axes.size() && std::isfinite(axes[i]); };
+std::vector<MirrorImage> mirror_images(const Pattern& pattern, const std::vector<Boundary>& boundaries,
+                                       const std::vector<bool>& lateral, const SymmetryOptions& options) {
+  const size_t n = pattern.panels.size();
+  const std::vector<double> axes = symmetry_axes(pattern, options);
+  std::vector<double> perimeter(n), area(n), width(n);
+  std::vector<Vec2> centre(n);
+  for (size_t i = 0; i < n; ++i) {
+    perimeter[i] = boundaries[i].length();
+    area[i] = pattern.panels[i].signed_area();
+    const auto [lo, hi] = pattern.panels[i].bbox();
+    width[i] = hi.x() - lo.x();
+    centre[i] = 0.5 * (lo + hi);
+  }
+  auto close = [](double x, double y) { return std::abs(x - y) <= 0.01 * std::max(std::abs(x), std::abs(y)); };
+  // Copies: perimeter and area equal to 1 %; twins: copies whose outline is the panel's mirror
+  // image (reflected about the panel's vertical centre line, moved onto the other's box centre).
+  std::vector<std::vector<int>> copies(n), twins(n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      if (i == j || !close(perimeter[i], perimeter[j]) || !close(std::abs(area[i]), std::abs(area[j]))) continue;
+      copies[i].push_back(static_cast<int>(j));
+      if (mirror_distance_cm(pattern.panels[i], pattern.panels[j], centre[i].x(), centre[j] - centre[i]) <=
+          options.max_asymmetry * width[i])
+        twins[i].push_back(static_cast<int>(j));
+    }
+  std::vector<MirrorImage> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    const bool off_midline = i < lateral.size() && lateral[i];
+    int image = -1;
+    if (std::isfinite(axes[i]) && !off_midline &&
+        (copies[i].empty() ||  // one of a kind, or the two each other's only copy (front and back alike)
+         (copies[i].size() == 1 && std::isfinite(axes[static_cast<size_t>(copies[i][0])]) &&
+          copies[static_cast<size_t>(copies[i][0])] == std::vector<int>{static_cast<int>(i)})))
+      image = static_cast<int>(i);
+    else if (options.twins && twins[i].size() == 1)  // a left piece and its right
+      image = twins[i][0];
+    if (image < 0) continue;
+    out[i].panel = image;
+    out[i].axis_x = centre[i].x();
+    out[i].shift = centre[static_cast<size_t>(image)] - centre[i];
+    out[i].flips = (area[i] > 0) == (area[static_cast<size_t>(image)] > 0);
+  }
+  return out;
+}
+
+int complete_by_symmetry(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                         const std::vector<MirrorImage>& images, const SymmetryOptions& options) {
   auto sewn_share = [&](int panel, const BoundaryInterval& x) {
     const double L = boundaries[static_cast<size_t>(panel)].length();
     double covered = 0;
@@ -75,49 +106,49 @@ int complete_by_symmetry(std::vector<Seam>& seams, const Pattern& pattern, const
     }
     return x.length_cm > 0 ? covered / x.length_cm : 1.0;
   };
-  // A symmetric piece on the body's midline (a front, a back) is one of a kind; one cut twice (a
-  // sleeve and its mirror) or one of a ring (equal gores) lies off it, and the mirror image of its
-  // seam to a midline piece belongs to its copy, not to itself. Copies: perimeter and area equal
-  // to 1 %.
-  const size_t n = pattern.panels.size();
-  std::vector<double> perimeter(n), area(n);
-  for (size_t i = 0; i < n; ++i) {
-    perimeter[i] = boundaries[i].length();
-    area[i] = std::abs(pattern.panels[i].signed_area());
-  }
-  auto close = [](double x, double y) { return std::abs(x - y) <= 0.01 * std::max(std::abs(x), std::abs(y)); };
-  std::vector<std::vector<int>> copies(n);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j)
-      if (i != j && close(perimeter[i], perimeter[j]) && close(area[i], area[j])) copies[i].push_back(static_cast<int>(j));
-  auto mirrors_onto_itself = [&](int a, int b) {
-    if (a == b) return true;
-    const auto &ca = copies[static_cast<size_t>(a)], &cb = copies[static_cast<size_t>(b)];
-    return (ca.empty() && cb.empty()) || (ca == std::vector<int>{b} && cb == std::vector<int>{a});
+  // The image of side x of panel i on its mirror image's loop: a reflection reverses the
+  // direction, so where both loops run the same way the image runs from the image of x's end.
+  auto image_of = [&](const BoundaryInterval& x, size_t i) {
+    const MirrorImage& m = images[i];
+    const Boundary &b = boundaries[i], &to = boundaries[static_cast<size_t>(m.panel)];
+    auto map = [&](double s) {
+      const Vec2 p = b.point_at(s);
+      return nearest_position(to, Vec2(2 * m.axis_x - p.x(), p.y()) + m.shift);
+    };
+    const double q0 = map(x.start_cm), q1 = map(x.start_cm + x.length_cm);
+    return m.flips ? BoundaryInterval{q1, to.forward_distance(q1, q0)} : BoundaryInterval{q0, to.forward_distance(q0, q1)};
   };
+  auto has_image = [&](int i) { return i >= 0 && static_cast<size_t>(i) < images.size() && images[i].panel >= 0; };
   const size_t original = seams.size();
   int added = 0;
   for (size_t k = 0; k < original; ++k) {
     const Seam s = seams[k];
-    if (!symmetric(s.panel_a) || !symmetric(s.panel_b) || !mirrors_onto_itself(s.panel_a, s.panel_b)) continue;
+    if (!has_image(s.panel_a) || !has_image(s.panel_b)) continue;
     if (s.a.length_cm < options.min_side_cm || s.b.length_cm < options.min_side_cm) continue;
-    const Boundary& ba = boundaries[static_cast<size_t>(s.panel_a)];
-    const Boundary& bb = boundaries[static_cast<size_t>(s.panel_b)];
+    const MirrorImage &ma = images[static_cast<size_t>(s.panel_a)], &mb = images[static_cast<size_t>(s.panel_b)];
     Seam m = s;
-    m.a = mirror_side(s.a, ba, axes[static_cast<size_t>(s.panel_a)]);
-    m.b = mirror_side(s.b, bb, axes[static_cast<size_t>(s.panel_b)]);
-    bool ok = true;
-    for (const auto& [orig, img, b] : {std::tuple(s.a, m.a, &ba), std::tuple(s.b, m.b, &bb)})
-      ok = ok && std::abs(img.length_cm - orig.length_cm) <= 0.1 * orig.length_cm &&
-           interval_overlap(orig, img, b->length()) <= options.max_self_overlap * orig.length_cm;
-    if (s.panel_a == s.panel_b)  // a dart: neither image may lie on the other original side
-      ok = ok && interval_overlap(s.a, m.b, ba.length()) <= options.max_self_overlap * s.a.length_cm &&
-           interval_overlap(s.b, m.a, ba.length()) <= options.max_self_overlap * s.b.length_cm;
+    m.panel_a = ma.panel;
+    m.panel_b = mb.panel;
+    m.a = image_of(s.a, static_cast<size_t>(s.panel_a));
+    m.b = image_of(s.b, static_cast<size_t>(s.panel_b));
+    bool ok = std::abs(m.a.length_cm - s.a.length_cm) <= 0.1 * s.a.length_cm &&
+              std::abs(m.b.length_cm - s.b.length_cm) <= 0.1 * s.b.length_cm;
+    // An image that lands on an original side (a waistband along a skirt's top is its own image;
+    // a dart's legs swap) has no separate mirror seam.
+    for (const auto& [panel, side] : {std::pair(s.panel_a, s.a), std::pair(s.panel_b, s.b)})
+      for (const auto& [ip, img] : {std::pair(m.panel_a, m.a), std::pair(m.panel_b, m.b)})
+        if (ip == panel)
+          ok = ok && interval_overlap(side, img, boundaries[static_cast<size_t>(panel)].length()) <=
+                         options.max_self_overlap * side.length_cm;
     if (!ok) continue;
     if (sewn_share(m.panel_a, m.a) >= options.max_sewn_share || sewn_share(m.panel_b, m.b) >= options.max_sewn_share)
       continue;
-    m.knots.clear();
-    for (auto it = s.knots.rbegin(); it != s.knots.rend(); ++it) m.knots.emplace_back(1 - it->first, 1 - it->second);
+    // Knots run in A's direction: they reverse when A's image does; B's sense follows from both.
+    if (ma.flips) {
+      m.knots.clear();
+      for (auto it = s.knots.rbegin(); it != s.knots.rend(); ++it) m.knots.emplace_back(1 - it->first, 1 - it->second);
+    }
+    m.reversed = s.reversed != (ma.flips != mb.flips);
     m.stitches.clear();
     seams.push_back(std::move(m));
     ++added;

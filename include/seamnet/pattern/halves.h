@@ -62,6 +62,9 @@ struct HalvedPattern {
 /// Mean distance (cm) of the panel's outline, mirrored about x = axis_x, to the outline, over
 /// points every ~0.5 cm (64 to 1,000 of them; outlines of more than 4,000 points are thinned).
 double mirror_asymmetry_cm(const Panel& panel, double axis_x);
+/// The same mean distance from `from`'s outline, mirrored about x = axis_x and moved by `shift`,
+/// to `to`'s outline: small when `to` is `from`'s mirror image (a right sleeve and its left).
+double mirror_distance_cm(const Panel& from, const Panel& to, double axis_x, const Vec2& shift);
 
 /// Cuts every symmetric piece (HalvesOptions) along x = its bounding-box centre. The halves are
 /// named "<name>#1" (from the first crossing of the axis along the stored loop) and "<name>#2",

@@ -5,8 +5,9 @@
 /// vertical axis, and whatever sews one side of such a piece to one side of another sews the
 /// mirror-image stretches too (both side seams, both shoulders). Stage 2 often finds one of the two
 /// and misses the other (CAD pieces it has never seen whole, docs/RESULTS.md "Session 15").
-/// `complete_by_symmetry` adds the mirror image of every seam between two symmetric panels (or on
-/// one, a dart) whose mirrored stretches are still free.
+/// The same holds between a left piece and its right: the seam of a left sleeve to the bodice has
+/// its mirror image between the right sleeve and the bodice's other armhole. `complete_by_symmetry`
+/// adds the mirror image of every seam whose stretches' images are still free.
 
 #include <vector>
 
@@ -33,6 +34,8 @@ struct SymmetryOptions {
   double max_sewn_share = 0.1;
   /// Sides shorter than this (cm) are not mirrored.
   double min_side_cm = 2.0;
+  /// false: only midline pieces are their own images; no panel has a mirror twin.
+  bool twins = true;
 };
 
 /// Per panel: the x of its vertical axis of symmetry (the bounding-box centre), or NaN when the
@@ -42,15 +45,32 @@ std::vector<double> symmetry_axes(const Pattern& pattern, const SymmetryOptions&
 /// The stored-loop position of the boundary point nearest to p (to ~0.05 cm).
 double nearest_position(const Boundary& boundary, const Vec2& p);
 
-/// For every seam whose two panels are symmetric (`axes[i]` finite; the same panel for a dart)
-/// and lie on the body's midline — each one of a kind (no other panel has its perimeter and area
-/// to 1 %: a sleeve cut twice lies off it, and its seam's mirror image belongs to the other
-/// sleeve), or the two of them each other's only copy (identical front and back skirt panels) —
-/// the seam between the mirror images of its two sides is appended when both are free, do not
-/// overlap the originals (SymmetryOptions) and are as long as the originals to 10 %. The mirror
-/// seam keeps the direction (`reversed`), gathering and confidence of the original; its knots are
-/// the original's, mirrored. Returns the number of seams added (call classify_seams after).
-int complete_by_symmetry(std::vector<Seam>& seams, const Pattern& pattern, const std::vector<Boundary>& boundaries,
-                         const std::vector<double>& axes, const SymmetryOptions& options = {});
+/// Where a panel's mirror image lies in the garment: the map p ↦ (2·axis_x − p.x, p.y) + shift
+/// takes its outline onto panel `panel`'s.
+struct MirrorImage {
+  int panel = -1;  ///< −1: none (or not one that can be told)
+  double axis_x = 0;
+  Vec2 shift = Vec2::Zero();
+  /// The two loops run the same way round, so the image of a stretch runs backwards on `panel`.
+  bool flips = true;
+};
+
+/// Per panel, its mirror image: itself for a symmetric piece on the body's midline (symmetry_axes,
+/// and one of a kind — no other panel has its perimeter and area to 1 % — or the two of them each
+/// other's only copy, a front and back drawn alike), else its one mirror twin (a panel with its
+/// perimeter and area whose outline is its mirror image to max_asymmetry of its width: a left
+/// sleeve's right sleeve, a left front half's right). `lateral[i]` (or empty): the panel is known
+/// to lie off the midline (stage 1 reads it as a sleeve) and is never its own image.
+std::vector<MirrorImage> mirror_images(const Pattern& pattern, const std::vector<Boundary>& boundaries,
+                                       const std::vector<bool>& lateral = {}, const SymmetryOptions& options = {});
+
+/// For every seam both of whose panels have a mirror image, the seam between the images of its
+/// two sides is appended when both images are free (SymmetryOptions::max_sewn_share), do not lie on
+/// the original sides (max_self_overlap: a waistband along a skirt's top, a seam along the centre
+/// front between two halves, a dart whose legs swap) and are as long as the originals to 10 %. The
+/// mirror seam keeps the gathering and confidence of the original; its direction and knots follow
+/// the reflection. Returns the number of seams added (call classify_seams after).
+int complete_by_symmetry(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                         const std::vector<MirrorImage>& images, const SymmetryOptions& options = {});
 
 }  // namespace seamnet
