@@ -180,9 +180,10 @@ struct PredictorOptions {
   /// docs/RESULTS.md ("Session 12").
   bool close_junctions = true;
   JunctionClosureOptions junction_closure;
-  /// Mirror completion (complete_by_symmetry, reconstruct/symmetry.h): a seam between two
-  /// symmetric panels (or a dart on one) gets its mirror image where that is still free.
-  /// Measured in docs/RESULTS.md ("Session 15").
+  /// Mirror completion (complete_by_symmetry, reconstruct/symmetry.h): a seam gets its mirror
+  /// image where that is still free — between symmetric midline pieces (or a dart on one) and,
+  /// with symmetry.twins, between a left piece's and its right's mirror twins. Panels stage 1
+  /// reads as sleeves are never their own image. Measured in docs/RESULTS.md ("Session 15").
   bool mirror_seams = true;
   SymmetryOptions symmetry;
   /// The networks know GarmentCode's adult sizes: when a reading leaves panels without any seam,
