@@ -1643,7 +1643,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     if (options_.ring_partners && !rings.empty())
       share_ring_partners(evidence, rings, boundaries, out.connectivity,
                           real_vertices(canon, options_.reconstruct.corner_turn_deg), options_.reconstruct.threshold,
-                          options_.reconstruct.min_segment_cm);
+                          options_.reconstruct.min_segment_cm, options_.ring_partner_max_ratio);
   }
   if (options_.resolve_twins) {
     std::vector<double> perimeter, area;

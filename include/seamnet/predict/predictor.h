@@ -170,6 +170,8 @@ struct PredictorOptions {
   /// 0.865, success 0.362 → 0.377; strict point F1 0.7666 → 0.7647, as for rings
   /// (docs/RESULTS.md "Session 11").
   bool ring_partners = true;
+  /// share_ring_partners' max_length_ratio.
+  double ring_partner_max_ratio = 1.6;
   /// GarmentCode JSON only (Pattern::garmentcode_loops): the short tail seams where an armhole
   /// and a sleeve cap are sewn proportionally and the shoulder misses the cap top
   /// (split_ring_tails, reconstruct/ring_tails.h). Measured in docs/RESULTS.md ("Session 12").
