@@ -15,6 +15,11 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_option("--map-threshold", f.map_threshold, "a boundary sample is sewn where its seam map is at least this")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd.add_option("--min-label-pair", f.min_label_pair,
+                 "candidate pairs need at least this chance that their labels are a pair of kinds sewn together in "
+                 "the training data (0: every pair)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd.add_option("--resample-cm", f.resample_cm, "resample boundaries into straight pieces of this length first");
   cmd.add_option("--orientation", f.orientation,
                  "grain: turn the pattern so grain lines (DXF) stand vertical, the way stage 1 is surer of; "
@@ -69,6 +74,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.resample_cm = f.resample_cm;
   po.reconstruct.min_seam_confidence = f.min_seam_confidence;
   po.reconstruct.threshold = f.map_threshold;
+  po.min_label_pair_plausibility = f.min_label_pair;
   po.orientation = f.orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
   po.resolve_twins = !f.no_twins;
   po.twins.by_loop_direction = !f.no_loop_direction;

@@ -15,6 +15,7 @@ struct PredictorFlags {
   double resample_cm = 0;
   double min_seam_confidence = PredictorOptions().reconstruct.min_seam_confidence;
   double map_threshold = PredictorOptions().reconstruct.threshold;
+  double min_label_pair = PredictorOptions().min_label_pair_plausibility;
   std::string orientation = "grain";
   bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false,
        no_close_junctions = false, no_groups = false, no_tubes = false, no_halves = false, no_neckline = false,

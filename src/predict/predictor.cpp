@@ -1083,6 +1083,36 @@ bool is_bodice(int label) {
 
 }  // namespace
 
+double label_pair_plausibility(const std::vector<float>& pa, const std::vector<float>& pb) {
+  using L = PanelLabel;
+  // The label pairs sewn together in the training split (40 of 78; docs/RESULTS.md "Session 15").
+  static const std::vector<std::pair<L, L>> kSewn = {
+      {L::kBackBodice, L::kFrontSkirt}, {L::kFrontBodice, L::kBackSkirt}, {L::kBackBodice, L::kLeftBackPants},
+      {L::kBackBodice, L::kRightBackPants}, {L::kFrontBodice, L::kLeftFrontPants}, {L::kFrontBodice, L::kRightFrontPants},
+      {L::kWaistband, L::kLeftBackPants}, {L::kWaistband, L::kRightBackPants}, {L::kWaistband, L::kLeftFrontPants},
+      {L::kWaistband, L::kRightFrontPants}, {L::kLeftFrontPants, L::kLeftFrontPants},
+      {L::kRightFrontPants, L::kRightFrontPants}, {L::kLeftFrontPants, L::kRightFrontPants},
+      {L::kLeftBackPants, L::kRightBackPants}, {L::kCollar, L::kCollar}, {L::kCollar, L::kBackBodice},
+      {L::kLeftBackPants, L::kLeftBackPants}, {L::kRightBackPants, L::kRightBackPants}, {L::kBackBodice, L::kBackSkirt},
+      {L::kWaistband, L::kWaistband}, {L::kRightSleeve, L::kBackBodice}, {L::kLeftSleeve, L::kBackBodice},
+      {L::kRightSleeve, L::kFrontBodice}, {L::kLeftSleeve, L::kFrontBodice}, {L::kFrontBodice, L::kFrontSkirt},
+      {L::kCollar, L::kFrontBodice}, {L::kWaistband, L::kBackSkirt}, {L::kWaistband, L::kFrontSkirt},
+      {L::kWaistband, L::kBackBodice}, {L::kFrontSkirt, L::kFrontSkirt}, {L::kRightFrontPants, L::kRightBackPants},
+      {L::kLeftFrontPants, L::kLeftBackPants}, {L::kWaistband, L::kFrontBodice}, {L::kBackSkirt, L::kBackSkirt},
+      {L::kRightSleeve, L::kRightSleeve}, {L::kLeftSleeve, L::kLeftSleeve}, {L::kFrontBodice, L::kFrontBodice},
+      {L::kBackBodice, L::kBackBodice}, {L::kFrontBodice, L::kBackBodice}, {L::kFrontSkirt, L::kBackSkirt}};
+  static const std::array<std::array<bool, kNumLabels>, kNumLabels> sewn = [] {
+    std::array<std::array<bool, kNumLabels>, kNumLabels> m{};
+    for (const auto& [x, y] : kSewn) m[static_cast<size_t>(x)][static_cast<size_t>(y)] = m[static_cast<size_t>(y)][static_cast<size_t>(x)] = true;
+    return m;
+  }();
+  double p = 0;
+  for (size_t x = 0; x < pa.size() && x < kNumLabels; ++x)
+    for (size_t y = 0; y < pb.size() && y < kNumLabels; ++y)
+      if (sewn[x][y]) p += static_cast<double>(pa[x]) * pb[y];
+  return p;
+}
+
 namespace {
 
 /// Per panel: stage 1 reads it as a sleeve, so it lies off the body's midline even when it is
@@ -1545,6 +1575,11 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
         pair_p[b][a] = std::max(pair_p[b][a], 1.0 - none);
       }
   }
+  auto plausible = [&](int a, int b) {
+    return options_.min_label_pair_plausibility <= 0 ||
+           label_pair_plausibility(rows[static_cast<size_t>(a)], rows[static_cast<size_t>(b)]) >=
+               options_.min_label_pair_plausibility;
+  };
   std::vector<std::pair<int, int>> ordered;
   for (int a = 0; a < n; ++a) {
     if (options_.self_pairs) {
@@ -1554,7 +1589,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     for (int b = a + 1; b < n; ++b)
       if (oracle && oracle->use_pairs
               ? std::find(oracle->pairs.begin(), oracle->pairs.end(), std::make_pair(a, b)) != oracle->pairs.end()
-              : pair_p[a][b] >= threshold_ && within_cap(a, b) &&
+              : pair_p[a][b] >= threshold_ && within_cap(a, b) && plausible(a, b) &&
                     !(oracle && std::find(oracle->excluded_pairs.begin(), oracle->excluded_pairs.end(),
                                           std::make_pair(a, b)) != oracle->excluded_pairs.end())) {
         ordered.emplace_back(a, b);

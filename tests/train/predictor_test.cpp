@@ -202,6 +202,27 @@ TEST(BodicesByNeckline, TheDeeperNecklineIsTheFront) {
   EXPECT_EQ(bodices_by_neckline(p, h, sleeve), std::vector<int>(3, kUnknownLabel));
 }
 
+TEST(LabelPairPlausibility, PairsOfKindsNeverSewnScoreLow) {
+  auto one_hot = [](PanelLabel l) {
+    std::vector<float> p(kNumLabels, 0.0f);
+    p[static_cast<size_t>(l)] = 1.0f;
+    return p;
+  };
+  EXPECT_DOUBLE_EQ(label_pair_plausibility(one_hot(PanelLabel::kLeftSleeve), one_hot(PanelLabel::kFrontBodice)), 1.0);
+  EXPECT_DOUBLE_EQ(label_pair_plausibility(one_hot(PanelLabel::kFrontBodice), one_hot(PanelLabel::kLeftSleeve)), 1.0);
+  EXPECT_DOUBLE_EQ(label_pair_plausibility(one_hot(PanelLabel::kLeftSleeve), one_hot(PanelLabel::kRightSleeve)), 0.0);
+  EXPECT_DOUBLE_EQ(label_pair_plausibility(one_hot(PanelLabel::kCollar), one_hot(PanelLabel::kLeftSleeve)), 0.0);
+  // Half a sleeve, half a bodice against a right sleeve: only the bodice half can be sewn to it.
+  std::vector<float> mixed(kNumLabels, 0.0f);
+  mixed[static_cast<size_t>(PanelLabel::kLeftSleeve)] = 0.5f;
+  mixed[static_cast<size_t>(PanelLabel::kBackBodice)] = 0.5f;
+  EXPECT_NEAR(label_pair_plausibility(mixed, one_hot(PanelLabel::kRightSleeve)), 0.5, 1e-7);
+  // Uniform beliefs: the share of the 12 × 12 ordered label pairs that are ever sewn (40 unordered
+  // pairs, 12 of them a label with itself: 2 · 28 + 12 = 68 ordered).
+  const std::vector<float> uniform(kNumLabels, 1.0f / kNumLabels);
+  EXPECT_NEAR(label_pair_plausibility(uniform, uniform), 68.0 / 144.0, 1e-6);
+}
+
 TEST(GrainTurn, StandsTheDominantGrainUpright) {
   Pattern p;
   p.panels = {testing_patterns::square("a", 10), testing_patterns::square("b", 10)};

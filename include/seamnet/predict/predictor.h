@@ -5,7 +5,8 @@
 ///  1. build_garment_input with the raster/canonical options stored in the model (no targets).
 ///  2. TopologyNet on the full graph: label probabilities p_i, connection probabilities c_ij.
 ///  3. Candidate ordered pairs: (i, j) and (j, i) for every i < j with c_ij ≥ the connectivity
-///     threshold (0.3 by default, or the model's THR from validation), and every self pair (i, i).
+///     threshold (0.3 by default, or the model's THR from validation) whose labels are plausibly
+///     a pair of kinds ever sewn (label_pair_plausibility), and every self pair (i, i).
 ///  4. SeamNet with p_i as the semantics: one map per candidate pair on panel i's boundary.
 ///  5. Evidence per unordered pair: the map of (a, b) read at a's S boundary samples, the map of
 ///     (b, a) at b's, at the samples' stored-loop positions (reconstruct.h); c_ab as the pair
@@ -172,6 +173,13 @@ struct PredictorOptions {
   bool ring_partners = true;
   /// share_ring_partners' max_length_ratio.
   double ring_partner_max_ratio = 1.6;
+  /// > 0: a pair is a candidate only when the chance that its two panels' labels (stage 1's
+  /// probabilities) form a pair of labels sewn together in the training data
+  /// (label_pair_plausibility) is at least this: no left sleeve sewn to a right sleeve, no collar
+  /// to a sleeve. 0: off. gcd val, anonymised: point F1 0.8331 → 0.8329, up to interchangeable
+  /// panels 0.9270 → 0.9273; gc-mean 0.8031 → 0.8046, 0.9317 → 0.9322 (0.3 was lower on both).
+  /// docs/RESULTS.md ("Session 15").
+  double min_label_pair_plausibility = 0.1;
   /// GarmentCode JSON only (Pattern::garmentcode_loops): the short tail seams where an armhole
   /// and a sleeve cap are sewn proportionally and the shoulder misses the cap top
   /// (split_ring_tails, reconstruct/ring_tails.h). Measured in docs/RESULTS.md ("Session 12").
@@ -267,6 +275,10 @@ struct Prediction {
   /// Wall time of the steps (s): inputs + stage 1, stage 2 (seam maps), reconstruction + writer check.
   double seconds_stage1 = 0, seconds_stage2 = 0, seconds_reconstruct = 0;
 };
+
+/// Σ over label pairs (x, y) sewn together somewhere in the training split of pa[x]·pb[y]: how
+/// likely two panels with these label probabilities are a pair of kinds that is ever sewn.
+double label_pair_plausibility(const std::vector<float>& pa, const std::vector<float>& pb);
 
 /// Per panel and boundary sample, keeps the probability of the strongest of the panel's readings
 /// (PairEvidence::a of pairs with panel_a == p, ::b of pairs with panel_b == p) and zeroes the
