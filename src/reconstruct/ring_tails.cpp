@@ -142,15 +142,6 @@ int vertex_near(const Boundary& b, double s, double tol) {
   return best;
 }
 
-double sewn_length(const std::vector<Seam>& seams, int panel, const BoundaryInterval& iv, const Boundary& b) {
-  double sewn = 0;
-  for (const Seam& s : seams) {
-    if (s.panel_a == panel) sewn += interval_overlap(iv, s.a, b.length());
-    if (s.panel_b == panel) sewn += interval_overlap(iv, s.b, b.length());
-  }
-  return sewn;
-}
-
 /// The edge of side `side` of seam s that leaves its u-end away from the seam: its interval, and
 /// whether it runs forward from the junction (the junction is the interval's start).
 bool edge_leaving(const Seam& s, int side, int u, const std::vector<Boundary>& bs, double tol, BoundaryInterval* edge,
@@ -204,8 +195,8 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
               if (lo <= 0 || (hi / lo > options.max_length_ratio && hi - lo > options.length_tol_cm)) continue;
               const double band = std::min(interval_of(s1, 1 - t1s).length_cm, interval_of(s2, 1 - t2s).length_cm);
               if (hi > options.max_edge_share * band) continue;
-              if (sewn_length(seams, h1, e1, boundaries[h1]) > options.max_sewn_share * e1.length_cm ||
-                  sewn_length(seams, h2, e2, boundaries[h2]) > options.max_sewn_share * e2.length_cm)
+              if (sewn_length(seams, h1, e1, boundaries[h1].length()) > options.max_sewn_share * e1.length_cm ||
+                  sewn_length(seams, h2, e2, boundaries[h2].length()) > options.max_sewn_share * e2.length_cm)
                 continue;
               Seam c;
               c.panel_a = h1;

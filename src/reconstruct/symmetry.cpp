@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <tuple>
 
 #include "seamnet/pattern/halves.h"
 
@@ -98,13 +97,8 @@ std::vector<MirrorImage> mirror_images(const Pattern& pattern, const std::vector
 int complete_by_symmetry(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                          const std::vector<MirrorImage>& images, const SymmetryOptions& options) {
   auto sewn_share = [&](int panel, const BoundaryInterval& x) {
-    const double L = boundaries[static_cast<size_t>(panel)].length();
-    double covered = 0;
-    for (const Seam& s : seams) {
-      if (s.panel_a == panel) covered += interval_overlap(s.a, x, L);
-      if (s.panel_b == panel) covered += interval_overlap(s.b, x, L);
-    }
-    return x.length_cm > 0 ? covered / x.length_cm : 1.0;
+    return x.length_cm > 0 ? sewn_length(seams, panel, x, boundaries[static_cast<size_t>(panel)].length()) / x.length_cm
+                           : 1.0;
   };
   // The image of side x of panel i on its mirror image's loop: a reflection reverses the
   // direction, so where both loops run the same way the image runs from the image of x's end.

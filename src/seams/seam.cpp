@@ -123,6 +123,15 @@ bool interval_covers(const BoundaryInterval& x, double s, double L, double tol) 
   return L - d <= tol;  // just before the start
 }
 
+double sewn_length(const std::vector<Seam>& seams, int panel, const BoundaryInterval& x, double loop_length) {
+  double sewn = 0;
+  for (const Seam& s : seams) {
+    if (s.panel_a == panel) sewn += interval_overlap(x, s.a, loop_length);
+    if (s.panel_b == panel) sewn += interval_overlap(x, s.b, loop_length);
+  }
+  return sewn;
+}
+
 double interval_overlap(const BoundaryInterval& x, const BoundaryInterval& y, double L) {
   // Unroll each interval into at most two pieces of [0, L) and intersect piecewise.
   auto pieces = [L](const BoundaryInterval& iv) {

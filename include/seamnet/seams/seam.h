@@ -74,6 +74,9 @@ bool seam_partner(const Seam& seam, int panel, double position_cm, const std::ve
 /// Length of the overlap of two intervals on a loop of length L (cm).
 double interval_overlap(const BoundaryInterval& x, const BoundaryInterval& y, double loop_length);
 
+/// How much of interval x on `panel` (loop length L) the seams' sides cover, summed (cm).
+double sewn_length(const std::vector<Seam>& seams, int panel, const BoundaryInterval& x, double loop_length);
+
 /// True when position s lies in the interval (forward from its start, within `length_cm`).
 bool interval_covers(const BoundaryInterval& x, double s, double loop_length, double tol_cm = 1e-9);
 
