@@ -5,7 +5,7 @@
 ///  1. build_garment_input with the raster/canonical options stored in the model (no targets).
 ///  2. TopologyNet on the full graph: label probabilities p_i, connection probabilities c_ij.
 ///  3. Candidate ordered pairs: (i, j) and (j, i) for every i < j with c_ij ≥ the connectivity
-///     threshold (0.3 by default, or the model's THR from validation) whose labels are plausibly
+///     threshold (0.25 by default, or the model's THR from validation) whose labels are plausibly
 ///     a pair of kinds ever sewn (label_pair_plausibility), and every self pair (i, i).
 ///  4. SeamNet with p_i as the semantics: one map per candidate pair on panel i's boundary.
 ///  5. Evidence per unordered pair: the map of (a, b) read at a's S boundary samples, the map of
@@ -134,8 +134,9 @@ struct PredictorOptions {
   std::string seam_model = "models/seam.pt";
   /// Connectivity threshold of the candidate graph. Lower than the topology model's own best-E-F1
   /// threshold (stored in the model; used when this is < 0): stage 2 and reconstruction prune false
-  /// candidates, so recall is worth more here (0.3 chosen on gcd val, docs/RESULTS.md).
-  double connectivity_threshold = 0.3;
+  /// candidates, so recall is worth more here (0.3 chosen on gcd val, docs/RESULTS.md; 0.25 since
+  /// session 15, once label_pair_plausibility removes the implausible pairs: "Session 15").
+  double connectivity_threshold = 0.25;
   /// > 0: a pair above the threshold stays a candidate only when it is among the `max_partners`
   /// most probable partners of at least one of its two panels. Bounds stage 2's cost (it grows
   /// with the number of candidate pairs) on garments with many similar panels. 0: no cap.
