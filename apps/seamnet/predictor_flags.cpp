@@ -59,6 +59,14 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-rescale", f.no_rescale,
                "read the pattern at its own size only, even where panels come out unsewn (instead of also at 1.3x and "
                "0.8x, keeping the reading with the fewest unsewn panels) (ablation)");
+  cmd.add_option("--rescale", f.rescale,
+                 "scales to read the pattern at again, in order, while panels come out unsewn (keeping the reading "
+                 "with the fewest unsewn panels)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  cmd.add_flag("--no-junction-directions", f.no_junction_directions,
+               "join every seam start to end instead of turning those whose ends agree better with their neighbours "
+               "start to start (collar stands) (ablation)");
   cmd.add_flag("--no-mirror-twins", f.no_mirror_twins,
                "mirror completion between midline pieces only, not between a left piece and its right (ablation)");
   cmd.add_flag("--no-mirror-seams", f.no_mirror_seams,
@@ -92,6 +100,8 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.front_by_neckline = !f.no_neckline;
   po.mirror_seams = !f.no_mirror_seams;
   po.symmetry.twins = !f.no_mirror_twins;
+  po.rescale_factors = f.rescale;
+  po.junction_directions = !f.no_junction_directions;
   if (f.no_rescale) po.rescale_factors.clear();
   po.unsewn_halves_whole = !f.no_unsewn_whole;
 }

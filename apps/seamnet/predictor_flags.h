@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "seamnet/predict/predictor.h"
 
@@ -17,9 +18,11 @@ struct PredictorFlags {
   double map_threshold = PredictorOptions().reconstruct.threshold;
   double min_label_pair = PredictorOptions().min_label_pair_plausibility;
   std::string orientation = "grain";
+  std::vector<double> rescale = PredictorOptions().rescale_factors;
   bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false,
        no_close_junctions = false, no_groups = false, no_tubes = false, no_halves = false, no_neckline = false,
-       halves_json = false, no_convention = false, no_mirror_seams = false, no_unsewn_whole = false, no_mirror_twins = false, no_rescale = false;
+       halves_json = false, no_convention = false, no_mirror_seams = false, no_unsewn_whole = false, no_mirror_twins = false, no_rescale = false,
+       no_junction_directions = false;
 };
 
 /// Declares the flags on `cmd`, bound to `f` (which must outlive the parse).

@@ -1362,6 +1362,7 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg, cons
                              options_.symmetry) > 0)
       classify_seams(wholes, turned, boundaries);
   }
+  if (options_.junction_directions) orient_by_junctions(wholes, make_boundaries(turned), options_.directions);
   out.seams = writable_seams(input, std::move(wholes), out.warnings);
   out.seconds_stage1 = h.seconds_stage1;
   out.seconds_stage2 = h.seconds_stage2;
@@ -1498,6 +1499,35 @@ std::vector<int> pieces_to_mirror_by_seams(const Pattern& pattern, const std::ve
   }
   return out;
 }
+
+namespace {
+// With SEAMNET_DEBUG_EVIDENCE set, prints every candidate pair's runs of samples at or above the map
+// threshold (positions in cm along each stored loop, mean map value) to stderr: a diagnosis aid.
+void debug_dump(const char* stage, const std::vector<PairEvidence>& evidence, const Pattern& pattern, double thr) {
+  if (!std::getenv("SEAMNET_DEBUG_EVIDENCE")) return;
+  auto runs = [&](const BoundaryEvidence& e) {
+    std::string s;
+    const size_t S = e.prob.size();
+    for (size_t i = 0; i < S; ++i) {
+      if (e.prob[i] < thr || (i > 0 && e.prob[i - 1] >= thr)) continue;
+      size_t j = i;
+      double sum = 0;
+      while (j < S && e.prob[j] >= thr) sum += e.prob[j++];
+      char buf[96];
+      std::snprintf(buf, sizeof buf, " [%.1f..%.1f m%.2f]", e.position_cm[i], e.position_cm[j - 1], sum / (j - i));
+      s += buf;
+    }
+    return s;
+  };
+  std::fprintf(stderr, "== %s\n", stage);
+  for (const PairEvidence& e : evidence) {
+    std::fprintf(stderr, "%s - %s p%.3f\n   a:%s\n", pattern.panels[e.panel_a].name.c_str(),
+                 pattern.panels[e.panel_b].name.c_str(), e.pair_probability, runs(e.a).c_str());
+    if (e.panel_a != e.panel_b) std::fprintf(stderr, "   b:%s\n", runs(e.b).c_str());
+  }
+}
+
+}  // namespace
 
 Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle, bool redrawn) const {
   torch::NoGradGuard no_grad;
@@ -1656,6 +1686,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     }
     evidence.push_back(std::move(e));
   }
+  debug_dump("raw", evidence, pattern, options_.reconstruct.threshold);
   std::vector<bool> clockwise;
   if (loops && options_.copies_by_loop_direction)
     for (const Boundary& b : boundaries) clockwise.push_back(b.is_clockwise());
@@ -1697,6 +1728,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
                                options_.consistent_keep_fraction, options_.consistent_rounds);
   else if (options_.exclusive_samples)
     keep_strongest_per_sample(evidence, static_cast<int>(n), options_.exclusive_pair_exponent);
+  debug_dump("exclusive", evidence, pattern, options_.reconstruct.threshold);
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
   int added = 0;
   if (loops && options_.ring_tails) {
@@ -1713,6 +1745,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     added += complete_by_symmetry(rec.seams, boundaries, mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry),
                                   options_.symmetry);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);
+  if (options_.junction_directions) orient_by_junctions(rec.seams, boundaries, options_.directions);
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams.
   out.seams = writable_seams(pattern, std::move(rec.seams), out.warnings);

@@ -26,6 +26,7 @@
 #include "seamnet/pattern/halves.h"
 #include "seamnet/nn/topology_net.h"
 #include "seamnet/raster/garment_input.h"
+#include "seamnet/reconstruct/directions.h"
 #include "seamnet/reconstruct/reconstruct.h"
 #include "seamnet/reconstruct/ring_tails.h"
 #include "seamnet/reconstruct/symmetry.h"
@@ -197,6 +198,12 @@ struct PredictorOptions {
   /// reads as sleeves are never their own image. Measured in docs/RESULTS.md ("Session 15").
   bool mirror_seams = true;
   SymmetryOptions symmetry;
+  /// Seam directions from the junctions at their ends (orient_by_junctions,
+  /// reconstruct/directions.h): a seam whose ends agree better with its neighbours start to start
+  /// (a collar stand on its neckline) is turned; the last step. Measured in docs/RESULTS.md
+  /// ("Session 16").
+  bool junction_directions = true;
+  DirectionOptions directions;
   /// The networks know GarmentCode's adult sizes: when a reading leaves panels without any seam,
   /// the pattern is read again at each of these scales, and the reading that leaves the fewest
   /// panels unsewn is kept (the original on a tie). A child-sized T-shirt (the 2021 tee, 43 cm

@@ -1,0 +1,90 @@
+#include "seamnet/reconstruct/directions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace seamnet {
+namespace {
+
+double loop_distance(const Boundary& b, double x, double y) {
+  const double d = b.forward_distance(x, y);
+  return std::min(d, b.length() - d);
+}
+
+// Partners of the seams (other than `skip`) with a side on `panel` that starts or ends within tol of
+// `pos`; a self seam's partner is the panel itself.
+std::set<int> neighbours(const std::vector<Seam>& seams, size_t skip, int panel, double pos, const Boundary& b,
+                         double tol) {
+  std::set<int> out;
+  for (size_t k = 0; k < seams.size(); ++k) {
+    if (k == skip) continue;
+    const Seam& s = seams[k];
+    for (int side = 0; side < 2; ++side) {
+      const int p = side == 0 ? s.panel_a : s.panel_b;
+      if (p != panel) continue;
+      const BoundaryInterval& iv = side == 0 ? s.a : s.b;
+      if (loop_distance(b, iv.start_cm, pos) < tol || loop_distance(b, iv.start_cm + iv.length_cm, pos) < tol)
+        out.insert(side == 0 ? s.panel_b : s.panel_a);
+    }
+  }
+  return out;
+}
+
+bool sewn(const std::vector<Seam>& seams, int c, int d) {
+  return std::any_of(seams.begin(), seams.end(), [&](const Seam& s) {
+    return (s.panel_a == c && s.panel_b == d) || (s.panel_a == d && s.panel_b == c);
+  });
+}
+
+}  // namespace
+
+int junction_agreement(const std::vector<Seam>& seams, size_t k, bool reversed, const std::vector<Boundary>& boundaries,
+                       const DirectionOptions& options) {
+  const Seam& s = seams[k];
+  const Boundary& ba = boundaries[static_cast<size_t>(s.panel_a)];
+  const Boundary& bb = boundaries[static_cast<size_t>(s.panel_b)];
+  const double a_ends[2] = {s.a.start_cm, s.a.start_cm + s.a.length_cm};
+  double b_ends[2] = {s.b.start_cm, s.b.start_cm + s.b.length_cm};
+  if (reversed) std::swap(b_ends[0], b_ends[1]);
+  int score = 0;
+  for (int e = 0; e < 2; ++e) {
+    std::set<int> c = neighbours(seams, k, s.panel_a, a_ends[e], ba, options.junction_tol_cm);
+    std::set<int> d = neighbours(seams, k, s.panel_b, b_ends[e], bb, options.junction_tol_cm);
+    c.erase(s.panel_b);
+    d.erase(s.panel_a);
+    if (c.empty() || d.empty()) continue;
+    bool agree = false;
+    for (int x : c)
+      for (int y : d) agree = agree || x == y || sewn(seams, x, y);
+    score += agree ? 1 : -1;
+  }
+  return score;
+}
+
+int orient_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                        const DirectionOptions& options) {
+  std::vector<bool> turn(seams.size(), false);
+  for (size_t k = 0; k < seams.size(); ++k) {
+    const Seam& s = seams[k];
+    if (s.panel_a == s.panel_b || !s.reversed) continue;
+    const auto same_pair = std::count_if(seams.begin(), seams.end(), [&](const Seam& t) {
+      return (t.panel_a == s.panel_a && t.panel_b == s.panel_b) || (t.panel_a == s.panel_b && t.panel_b == s.panel_a);
+    });
+    if (same_pair != 1) continue;
+    // Decided on the seams as they came: the neighbour sets do not depend on directions.
+    const int forward = junction_agreement(seams, k, false, boundaries, options);
+    const int reverse = junction_agreement(seams, k, true, boundaries, options);
+    turn[k] = forward >= options.min_agreement && reverse <= options.max_reverse_agreement &&
+              forward >= reverse + options.min_margin;
+  }
+  int turned = 0;
+  for (size_t k = 0; k < seams.size(); ++k)
+    if (turn[k]) {
+      seams[k].reversed = false;
+      ++turned;
+    }
+  return turned;
+}
+
+}  // namespace seamnet

@@ -1,0 +1,123 @@
+// orient_by_junctions: a seam is turned start to start only where its ends' neighbours say so.
+#include "seamnet/reconstruct/directions.h"
+
+#include <gtest/gtest.h>
+
+#include "test_patterns.h"
+
+namespace seamnet {
+namespace {
+
+using testing_patterns::make_seam;
+using testing_patterns::rect;
+
+// Only the loop lengths matter: panel i is a rectangle with perimeter 180 (torsos) or 100 (bands).
+enum { kFront, kBack, kCollarFront, kCollarBack, kOtherFront, kSleeve };
+std::vector<Boundary> boundaries() {
+  Pattern p;
+  p.panels = {rect("front", 0, 0, 40, 50),        rect("back", 0, 0, 40, 50),
+              rect("collar_front", 0, 0, 40, 10), rect("collar_back", 0, 0, 40, 10),
+              rect("other_front", 0, 0, 40, 50),  rect("sleeve", 0, 0, 40, 10)};
+  return make_boundaries(p);
+}
+
+// A collar stand on the front neckline [0, 20]: the neckline's end at 20 is the shoulder (seam to
+// the back), its start at 0 the centre front (seam to the other front); the stand's edge [50, 70]
+// ends at 70 where the back collar is sewn on, which is sewn to the back's neckline.
+std::vector<Seam> collar(bool with_centre_front = true) {
+  std::vector<Seam> s = {
+      make_seam(kFront, 0, 20, kCollarFront, 50, 20),        // 0: the seam under test
+      make_seam(kFront, 20, 10, kBack, 60, 10),              // 1: shoulder
+      make_seam(kCollarFront, 70, 5, kCollarBack, 0, 5),     // 2: stand end to back collar
+      make_seam(kCollarBack, 5, 20, kBack, 70, 20),          // 3: back collar on the back neckline
+  };
+  if (with_centre_front) s.push_back(make_seam(kFront, 160, 20, kOtherFront, 0, 20));  // 4
+  return s;
+}
+
+TEST(JunctionAgreement, CollarStandAgreesStartToStart) {
+  const auto b = boundaries();
+  const std::vector<Seam> s = collar();
+  // Start to end: front 0 (other front) meets stand 70 (back collar): not sewn, −1; front 20 meets
+  // stand 50 (nothing there): 0.
+  EXPECT_EQ(junction_agreement(s, 0, true, b), -1);
+  // Start to start: front 20 (back) meets stand 70 (back collar, sewn to the back): +1.
+  EXPECT_EQ(junction_agreement(s, 0, false, b), 1);
+}
+
+TEST(OrientByJunctions, TurnsTheCollarStandOnly) {
+  const auto b = boundaries();
+  std::vector<Seam> s = collar();
+  EXPECT_EQ(orient_by_junctions(s, b), 1);
+  EXPECT_FALSE(s[0].reversed);
+  for (size_t k = 1; k < s.size(); ++k) EXPECT_TRUE(s[k].reversed) << k;
+  // Intervals and knots are unchanged.
+  EXPECT_DOUBLE_EQ(s[0].a.start_cm, 0);
+  EXPECT_DOUBLE_EQ(s[0].b.start_cm, 50);
+  ASSERT_EQ(s[0].knots.size(), 2u);
+}
+
+TEST(OrientByJunctions, NeedsDisagreementStartToEnd) {
+  // Without the centre-front seam nothing argues against start to end (agreement 0): kept.
+  const auto b = boundaries();
+  std::vector<Seam> s = collar(/*with_centre_front=*/false);
+  EXPECT_EQ(junction_agreement(s, 0, true, b), 0);
+  EXPECT_EQ(junction_agreement(s, 0, false, b), 1);
+  EXPECT_EQ(orient_by_junctions(s, b), 0);
+  DirectionOptions lenient;
+  lenient.max_reverse_agreement = 0;
+  // Leniently the back collar turns too: its start (5, at the stand) meets the back's 70 (the
+  // shoulder, whose front is sewn to the stand), 0 against nothing at all start to end.
+  EXPECT_EQ(orient_by_junctions(s, b, lenient), 2);
+  EXPECT_FALSE(s[0].reversed);
+  EXPECT_FALSE(s[3].reversed);
+}
+
+TEST(OrientByJunctions, DisagreementAloneTurnsNothing) {
+  // An open neckline: the two collar fronts are not sewn to each other at the centre front, so
+  // start to end disagrees there (−1), but nothing agrees start to start: kept.
+  const auto b = boundaries();
+  std::vector<Seam> s = {make_seam(kFront, 0, 20, kCollarFront, 50, 20),
+                         make_seam(kFront, 160, 20, kOtherFront, 0, 20),
+                         make_seam(kCollarFront, 70, 5, kCollarBack, 0, 5)};
+  EXPECT_EQ(junction_agreement(s, 0, true, b), -1);
+  EXPECT_EQ(junction_agreement(s, 0, false, b), 0);
+  EXPECT_EQ(orient_by_junctions(s, b), 0);
+}
+
+TEST(OrientByJunctions, SideSeamThatAgreesStartToEndIsKept) {
+  // Front side [40, 90] on back side [90, 140]: the underarm ends (front 40, back 140) both lead to
+  // the sleeve.
+  const auto b = boundaries();
+  std::vector<Seam> s = {make_seam(kFront, 40, 50, kBack, 90, 50), make_seam(kFront, 30, 10, kSleeve, 0, 10),
+                         make_seam(kBack, 140, 10, kSleeve, 10, 10)};
+  EXPECT_EQ(junction_agreement(s, 0, true, b), 1);
+  EXPECT_EQ(orient_by_junctions(s, b), 0);
+  EXPECT_TRUE(s[0].reversed);
+}
+
+TEST(OrientByJunctions, SeamsInPiecesAndSelfSeamsAreNeverTurned) {
+  const auto b = boundaries();
+  std::vector<Seam> s = collar();
+  // The stand sewn in two pieces: turning one piece alone would cross them.
+  s[0] = make_seam(kFront, 0, 10, kCollarFront, 60, 10);
+  s.push_back(make_seam(kFront, 10, 10, kCollarFront, 50, 10));
+  s.push_back(make_seam(kBack, 100, 10, kBack, 120, 10));  // a dart
+  EXPECT_EQ(orient_by_junctions(s, b), 0);
+}
+
+TEST(OrientByJunctions, EndsWrapAroundTheLoop) {
+  // The same collar with every position on the front shifted by −5 cm around its 180 cm loop: the
+  // neckline [175, 195) wraps past 0.
+  const auto b = boundaries();
+  std::vector<Seam> s = collar();
+  for (Seam& x : s) {
+    if (x.panel_a == kFront) x.a.start_cm = b[kFront].wrap(x.a.start_cm - 5);
+    if (x.panel_b == kFront) x.b.start_cm = b[kFront].wrap(x.b.start_cm - 5);
+  }
+  EXPECT_EQ(orient_by_junctions(s, b), 1);
+  EXPECT_FALSE(s[0].reversed);
+}
+
+}  // namespace
+}  // namespace seamnet
