@@ -64,6 +64,11 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                  "with the fewest unsewn panels)")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
+  cmd.add_option("--drop-disagreeing", f.drop_disagreeing_cm,
+                 "drop seams up to this long (cm) whose ends disagree with the seams around them whichever way they "
+                 "are joined, before band ends are closed (0: keep them)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--no-junction-directions", f.no_junction_directions,
                "join every seam start to end instead of turning those whose ends agree better with their neighbours "
                "start to start (collar stands) (ablation)");
@@ -102,6 +107,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.symmetry.twins = !f.no_mirror_twins;
   po.rescale_factors = f.rescale;
   po.junction_directions = !f.no_junction_directions;
+  po.drop_disagreeing_cm = f.drop_disagreeing_cm;
   if (f.no_rescale) po.rescale_factors.clear();
   po.unsewn_halves_whole = !f.no_unsewn_whole;
 }

@@ -1740,6 +1740,8 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     }
     added += split_ring_tails(rec.seams, torso, sleeve, boundaries, options_.ring_tail);
   }
+  if (options_.drop_disagreeing_cm > 0)
+    added += drop_disagreeing_seams(rec.seams, boundaries, options_.drop_disagreeing_cm, options_.directions);
   if (options_.close_junctions) added += close_junctions(rec.seams, boundaries, options_.junction_closure);
   if (options_.mirror_seams)
     added += complete_by_symmetry(rec.seams, boundaries, mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry),

@@ -87,4 +87,21 @@ int orient_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& b
   return turned;
 }
 
+int drop_disagreeing_seams(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries, double max_length_cm,
+                           const DirectionOptions& options) {
+  std::vector<bool> drop(seams.size(), false);
+  for (size_t k = 0; k < seams.size(); ++k) {
+    const Seam& s = seams[k];
+    if (s.panel_a == s.panel_b || std::max(s.a.length_cm, s.b.length_cm) > max_length_cm) continue;
+    drop[k] = junction_agreement(seams, k, true, boundaries, options) < 0 &&
+              junction_agreement(seams, k, false, boundaries, options) < 0;
+  }
+  std::vector<Seam> kept;
+  for (size_t k = 0; k < seams.size(); ++k)
+    if (!drop[k]) kept.push_back(std::move(seams[k]));
+  const int removed = static_cast<int>(seams.size() - kept.size());
+  seams = std::move(kept);
+  return removed;
+}
+
 }  // namespace seamnet

@@ -119,5 +119,27 @@ TEST(OrientByJunctions, EndsWrapAroundTheLoop) {
   EXPECT_FALSE(s[0].reversed);
 }
 
+TEST(DropDisagreeingSeams, DropsShortSeamsThatDisagreeEitherWay) {
+  // A 5 cm seam from the back collar [30, 35] to the sleeve [0, 5]: the collar's neighbours (back,
+  // front collar) and the sleeve's (other front, front) are sewn to nothing in common whichever way.
+  const auto b = boundaries();
+  const std::vector<Seam> s = {make_seam(kCollarBack, 30, 5, kSleeve, 0, 5),
+                               make_seam(kCollarBack, 10, 20, kBack, 70, 20),
+                               make_seam(kCollarBack, 35, 5, kCollarFront, 60, 5),
+                               make_seam(kSleeve, 90, 10, kOtherFront, 20, 10),
+                               make_seam(kSleeve, 5, 10, kFront, 100, 10)};
+  EXPECT_EQ(junction_agreement(s, 0, true, b), -2);
+  EXPECT_EQ(junction_agreement(s, 0, false, b), -2);
+  std::vector<Seam> kept = s;
+  EXPECT_EQ(drop_disagreeing_seams(kept, b, 4.0), 0);  // longer than the limit
+  EXPECT_EQ(drop_disagreeing_seams(kept, b, 10.0), 1);
+  ASSERT_EQ(kept.size(), 4u);
+  EXPECT_EQ(kept[0].panel_a, kCollarBack);
+  EXPECT_EQ(kept[0].panel_b, kBack);
+  // The collar stand agrees start to start: kept.
+  std::vector<Seam> c = collar();
+  EXPECT_EQ(drop_disagreeing_seams(c, b, 100.0), 0);
+}
+
 }  // namespace
 }  // namespace seamnet

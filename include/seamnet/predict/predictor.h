@@ -203,6 +203,10 @@ struct PredictorOptions {
   /// (a collar stand on its neckline) is turned; the last step. Measured in docs/RESULTS.md
   /// ("Session 16").
   bool junction_directions = true;
+  /// Seams that disagree with their junctions either way and are at most this long are dropped
+  /// before band ends are closed (drop_disagreeing_seams; 0: none). Measured in docs/RESULTS.md
+  /// ("Session 16").
+  double drop_disagreeing_cm = 10;
   DirectionOptions directions;
   /// The networks know GarmentCode's adult sizes: when a reading leaves panels without any seam,
   /// the pattern is read again at each of these scales, and the reading that leaves the fewest

@@ -48,4 +48,10 @@ int junction_agreement(const std::vector<Seam>& seams, size_t k, bool reversed, 
 int orient_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                         const DirectionOptions& options = {});
 
+/// Removes the seams between two different panels that disagree with their junctions either way
+/// (junction_agreement < 0 start to end and start to start) and are at most `max_length_cm` long on
+/// both sides: no ground-truth seam of the training split does. Returns the number removed.
+int drop_disagreeing_seams(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries, double max_length_cm,
+                           const DirectionOptions& options = {});
+
 }  // namespace seamnet
