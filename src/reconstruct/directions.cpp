@@ -93,8 +93,8 @@ int drop_disagreeing_seams(std::vector<Seam>& seams, const std::vector<Boundary>
   for (size_t k = 0; k < seams.size(); ++k) {
     const Seam& s = seams[k];
     if (s.panel_a == s.panel_b || std::max(s.a.length_cm, s.b.length_cm) > max_length_cm) continue;
-    drop[k] = junction_agreement(seams, k, true, boundaries, options) < 0 &&
-              junction_agreement(seams, k, false, boundaries, options) < 0;
+    drop[k] = junction_agreement(seams, k, s.reversed, boundaries, options) < 0 &&
+              junction_agreement(seams, k, !s.reversed, boundaries, options) <= options.drop_max_other;
   }
   std::vector<Seam> kept;
   for (size_t k = 0; k < seams.size(); ++k)

@@ -29,6 +29,9 @@ struct DirectionOptions {
   int max_reverse_agreement = -1;
   /// … and start to start beats it by at least this much.
   int min_margin = 1;
+  /// drop_disagreeing_seams: a seam that disagrees as joined is dropped when the other way agrees at
+  /// most this much.
+  int drop_max_other = -1;
 };
 
 /// Agreement of seam `k`'s two ends with its neighbours when joined `reversed` (start to end) or
