@@ -1747,7 +1747,11 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     added += complete_by_symmetry(rec.seams, boundaries, mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry),
                                   options_.symmetry);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);
-  if (options_.junction_directions) orient_by_junctions(rec.seams, boundaries, options_.directions);
+  if (options_.junction_directions) {
+    std::vector<bool> collars(static_cast<size_t>(n));
+    for (size_t i = 0; i < collars.size(); ++i) collars[i] = out.labels[i] == static_cast<int>(PanelLabel::kCollar);
+    orient_by_junctions(rec.seams, boundaries, options_.directions, collars);
+  }
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams.
   out.seams = writable_seams(pattern, std::move(rec.seams), out.warnings);

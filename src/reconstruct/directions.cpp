@@ -63,7 +63,8 @@ int junction_agreement(const std::vector<Seam>& seams, size_t k, bool reversed, 
 }
 
 int orient_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
-                        const DirectionOptions& options) {
+                        const DirectionOptions& options, const std::vector<bool>& bands) {
+  auto band = [&](int p) { return static_cast<size_t>(p) < bands.size() && bands[static_cast<size_t>(p)]; };
   std::vector<bool> turn(seams.size(), false);
   for (size_t k = 0; k < seams.size(); ++k) {
     const Seam& s = seams[k];
@@ -75,7 +76,9 @@ int orient_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& b
     // Decided on the seams as they came: the neighbour sets do not depend on directions.
     const int forward = junction_agreement(seams, k, false, boundaries, options);
     const int reverse = junction_agreement(seams, k, true, boundaries, options);
-    turn[k] = forward >= options.min_agreement && reverse <= options.max_reverse_agreement &&
+    const int max_reverse = band(s.panel_a) && band(s.panel_b) ? options.max_reverse_agreement_bands
+                                                                 : options.max_reverse_agreement;
+    turn[k] = forward >= options.min_agreement && reverse <= max_reverse &&
               forward >= reverse + options.min_margin;
   }
   int turned = 0;

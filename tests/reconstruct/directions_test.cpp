@@ -73,6 +73,30 @@ TEST(OrientByJunctions, NeedsDisagreementStartToEnd) {
   EXPECT_FALSE(s[3].reversed);
 }
 
+TEST(OrientByJunctions, BandsTurnWithoutDisagreement) {
+  // As NeedsDisagreementStartToEnd (agreement 1 start to start, 0 start to end), but with the
+  // panels marked as bands the limit is 0 for seams between two of them: the back collar's seam on
+  // the stand's end turns, the stand's seam on the front torso (not two bands) does not.
+  const auto b = boundaries();
+  std::vector<Seam> s = collar(/*with_centre_front=*/false);
+  std::vector<bool> bands(6, false);
+  bands[kCollarFront] = bands[kCollarBack] = true;
+  // Seam 2, stand end [70, 75] on back collar [0, 5], with the back collar's seam on the back's
+  // neckline moved before it, to [80, 100): start to start, the stand's 70 (the front torso) meets
+  // the back collar's 0 (the back, sewn to the front at the shoulder), +1; start to end nothing
+  // meets anything, 0.
+  s[3] = make_seam(kCollarBack, 80, 20, kBack, 70, 20);
+  EXPECT_EQ(junction_agreement(s, 2, false, b), 1);
+  EXPECT_EQ(junction_agreement(s, 2, true, b), 0);
+  DirectionOptions strict;
+  strict.max_reverse_agreement = strict.max_reverse_agreement_bands = -1;
+  std::vector<Seam> t = s;
+  EXPECT_EQ(orient_by_junctions(t, b, strict, bands), 0);
+  EXPECT_EQ(orient_by_junctions(s, b, DirectionOptions(), bands), 1);
+  EXPECT_FALSE(s[2].reversed);
+  EXPECT_TRUE(s[0].reversed);  // front torso – stand: not two bands, limit −1
+}
+
 TEST(OrientByJunctions, DisagreementAloneTurnsNothing) {
   // An open neckline: the two collar fronts are not sewn to each other at the centre front, so
   // start to end disagrees there (−1), but nothing agrees start to start: kept.

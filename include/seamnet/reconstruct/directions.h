@@ -27,6 +27,10 @@ struct DirectionOptions {
   int min_agreement = 1;
   /// … while start to end has at most this agreement …
   int max_reverse_agreement = -1;
+  /// The same limit for seams between two bands (orient_by_junctions' `bands`): a collar stand's
+  /// end on its back collar. Ground truth, first 300 training patterns: all 24 start-to-start
+  /// collar–collar seams score (1, 0), all 113 start-to-end ones (0, 1).
+  int max_reverse_agreement_bands = 0;
   /// … and start to start beats it by at least this much.
   int min_margin = 1;
   /// drop_disagreeing_seams: a seam that disagrees as joined is dropped when the other way agrees at
@@ -48,8 +52,10 @@ int junction_agreement(const std::vector<Seam>& seams, size_t k, bool reversed, 
 /// are not sewn to each other at the centre front) without agreement the other way. Only seams that are the one seam of their panel pair, so a
 /// seam reconstructed in pieces is never turned piece by piece. Knots are kept (they are measured in
 /// the seam's direction). Returns the number of seams turned.
+/// `bands` (per panel, may be empty): seams with both panels marked use
+/// `max_reverse_agreement_bands`.
 int orient_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
-                        const DirectionOptions& options = {});
+                        const DirectionOptions& options = {}, const std::vector<bool>& bands = {});
 
 /// Removes the seams between two different panels that disagree with their junctions either way
 /// (junction_agreement < 0 start to end and start to start) and are at most `max_length_cm` long on
