@@ -7,11 +7,6 @@
 namespace seamnet {
 namespace {
 
-double loop_distance(const Boundary& b, double x, double y) {
-  const double d = b.forward_distance(x, y);
-  return std::min(d, b.length() - d);
-}
-
 // Partners of the seams (other than `skip`) with a side on `panel` that starts or ends within tol of
 // `pos`; a self seam's partner is the panel itself.
 std::set<int> neighbours(const std::vector<Seam>& seams, size_t skip, int panel, double pos, const Boundary& b,
@@ -24,7 +19,7 @@ std::set<int> neighbours(const std::vector<Seam>& seams, size_t skip, int panel,
       const int p = side == 0 ? s.panel_a : s.panel_b;
       if (p != panel) continue;
       const BoundaryInterval& iv = side == 0 ? s.a : s.b;
-      if (loop_distance(b, iv.start_cm, pos) < tol || loop_distance(b, iv.start_cm + iv.length_cm, pos) < tol)
+      if (b.loop_distance(iv.start_cm, pos) < tol || b.loop_distance(iv.start_cm + iv.length_cm, pos) < tol)
         out.insert(side == 0 ? s.panel_b : s.panel_a);
     }
   }

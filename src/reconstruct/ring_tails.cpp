@@ -7,11 +7,6 @@ namespace seamnet {
 
 namespace {
 
-double loop_distance(const Boundary& b, double x, double y) {
-  const double d = b.forward_distance(x, y);
-  return std::min(d, b.length() - d);
-}
-
 int side_of(const Seam& s, int panel) { return s.panel_a == panel ? 0 : 1; }
 int panel_of(const Seam& s, int side) { return side == 0 ? s.panel_a : s.panel_b; }
 BoundaryInterval& interval_of(Seam& s, int side) { return side == 0 ? s.a : s.b; }
@@ -59,8 +54,8 @@ double touching_seam(const std::vector<Seam>& seams, int p, int q, double x, dou
   for (const Seam& s : seams) {
     if (!((s.panel_a == p && s.panel_b == q) || (s.panel_a == q && s.panel_b == p))) continue;
     for (int u = 0; u < 2; ++u)
-      if (loop_distance(bs[p], end_position(s, side_of(s, p), u, bs), x) <= tol &&
-          loop_distance(bs[q], end_position(s, side_of(s, q), u, bs), y) <= tol)
+      if (bs[p].loop_distance(end_position(s, side_of(s, p), u, bs), x) <= tol &&
+          bs[q].loop_distance(end_position(s, side_of(s, q), u, bs), y) <= tol)
         best = std::max(best, interval_of(s, side_of(s, p)).length_cm);
   }
   return best;
@@ -136,7 +131,7 @@ int vertex_near(const Boundary& b, double s, double tol) {
   int best = -1;
   double best_d = tol;
   for (int k = 0; k < b.edge_count(); ++k) {
-    const double d = loop_distance(b, b.edge_start(k), s);
+    const double d = b.loop_distance(b.edge_start(k), s);
     if (d <= best_d) best = k, best_d = d;
   }
   return best;
@@ -181,8 +176,8 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
           if (h1 == h2 || h1 == t1 || h1 == t2 || h2 == t1 || h2 == t2) continue;
           for (int u1 = 0; u1 < 2; ++u1)
             for (int u2 = 0; u2 < 2; ++u2) {
-              if (loop_distance(boundaries[t1], end_position(s1, t1s, u1, boundaries), j1) > tol ||
-                  loop_distance(boundaries[t2], end_position(s2, t2s, u2, boundaries), j2) > tol)
+              if (boundaries[t1].loop_distance(end_position(s1, t1s, u1, boundaries), j1) > tol ||
+                  boundaries[t2].loop_distance(end_position(s2, t2s, u2, boundaries), j2) > tol)
                 continue;
               const double p1 = end_position(s1, 1 - t1s, u1, boundaries), p2 = end_position(s2, 1 - t2s, u2, boundaries);
               if (touching_seam(seams, h1, h2, p1, p2, boundaries, tol) >= 0) continue;  // closed already

@@ -51,6 +51,11 @@ class Boundary {
   std::vector<Vec2> polyline(double tol_cm) const;
   /// Forward distance from a to b along the stored loop, in [0, L).
   double forward_distance(double a, double b) const { return wrap(b - a); }
+  /// Distance between two positions along the loop, the shorter way round.
+  double loop_distance(double a, double b) const {
+    const double d = forward_distance(a, b);
+    return d < length() - d ? d : length() - d;
+  }
 
  private:
   const Panel* panel_ = nullptr;
