@@ -1124,6 +1124,13 @@ std::vector<bool> sleeves(const std::vector<int>& labels) {
   return out;
 }
 
+/// Per panel: stage 1 reads it as a collar (a band for orient_by_junctions).
+std::vector<bool> collars(const std::vector<int>& labels) {
+  std::vector<bool> out(labels.size());
+  for (size_t i = 0; i < labels.size(); ++i) out[i] = labels[i] == static_cast<int>(PanelLabel::kCollar);
+  return out;
+}
+
 /// Per panel: true when no seam touches it.
 std::vector<bool> unsewn_panels(const std::vector<Seam>& seams, size_t n) {
   std::vector<bool> unsewn(n, true);
@@ -1355,14 +1362,13 @@ Prediction Predictor::predict_turned(const Pattern& input, double turn_deg, cons
   }
   for (const std::string& w : h.warnings) out.warnings.push_back(on_wholes(w, halved, input));
   std::vector<Seam> wholes = seams_on_wholes(halved, input, h.seams);
-  if (options_.mirror_seams) {
-    // Positions on the turned pattern are positions on the input (a turn keeps arc length).
-    const std::vector<Boundary> boundaries = make_boundaries(turned);
-    if (complete_by_symmetry(wholes, boundaries, mirror_images(turned, boundaries, sleeves(out.labels), options_.symmetry),
-                             options_.symmetry) > 0)
-      classify_seams(wholes, turned, boundaries);
-  }
-  if (options_.junction_directions) orient_by_junctions(wholes, make_boundaries(turned), options_.directions);
+  // Positions on the turned pattern are positions on the input (a turn keeps arc length).
+  const std::vector<Boundary> boundaries = make_boundaries(turned);
+  if (options_.mirror_seams &&
+      complete_by_symmetry(wholes, boundaries, mirror_images(turned, boundaries, sleeves(out.labels), options_.symmetry),
+                           options_.symmetry) > 0)
+    classify_seams(wholes, turned, boundaries);
+  if (options_.junction_directions) orient_by_junctions(wholes, boundaries, options_.directions, collars(out.labels));
   out.seams = writable_seams(input, std::move(wholes), out.warnings);
   out.seconds_stage1 = h.seconds_stage1;
   out.seconds_stage2 = h.seconds_stage2;
@@ -1747,11 +1753,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     added += complete_by_symmetry(rec.seams, boundaries, mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry),
                                   options_.symmetry);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);
-  if (options_.junction_directions) {
-    std::vector<bool> collars(static_cast<size_t>(n));
-    for (size_t i = 0; i < collars.size(); ++i) collars[i] = out.labels[i] == static_cast<int>(PanelLabel::kCollar);
-    orient_by_junctions(rec.seams, boundaries, options_.directions, collars);
-  }
+  if (options_.junction_directions) orient_by_junctions(rec.seams, boundaries, options_.directions, collars(out.labels));
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams.
   out.seams = writable_seams(pattern, std::move(rec.seams), out.warnings);
