@@ -2,7 +2,13 @@
 #include <iostream>
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.h"
+#include "seamnet/core/error.h"
+#include "seamnet/nn/archive.h"
+#include "seamnet/nn/seam_net.h"
+#include "seamnet/nn/topology_net.h"
 #include "seamnet/train/progress.h"
 #include "seamnet/train/seam_train.h"
 #include "seamnet/train/topology_train.h"
@@ -135,6 +141,52 @@ void register_train_seam(CLI::App& train) {
   });
 }
 
+// seamnet train average: the mean of the weights of models of one kind and one set of options
+// (checkpoints of one run, or runs from one initialisation). The first file's metadata (raster
+// options, connectivity threshold) is kept, with the sources added.
+void register_train_average(CLI::App& train) {
+  auto* t = train.add_subcommand("average", "Average the weights of seam (or topology) models built alike");
+  auto inputs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  t->add_option("models", *inputs, "model files (seam.pt or topology.pt files of one kind and shape)")->required()->expected(2, -1);
+  t->add_option("-o,--out", *out, "model file to write")->required();
+  t->callback([inputs, out] {
+    std::string meta;
+    auto with_sources = [&](const std::string& m) {
+      nlohmann::json j = nlohmann::json::parse(m);
+      j["averaged_from"] = *inputs;
+      return j.dump();
+    };
+    // The kind is the one the first file loads as.
+    bool is_seam = true;
+    try {
+      seamnet::nn::load_seam_net(inputs->front(), &meta);
+    } catch (const seamnet::Error& as_seam) {
+      is_seam = false;
+      try {
+        seamnet::nn::load_topology_net(inputs->front(), &meta);
+      } catch (const seamnet::Error& as_topology) {
+        throw seamnet::Error(inputs->front() + ": neither a seam model (" + as_seam.what() + ") nor a topology model (" +
+                             as_topology.what() + ")");
+      }
+    }
+    auto average = [&](auto load, auto save) {
+      auto first = load(inputs->front(), &meta);
+      std::vector<decltype(first)> rest;
+      std::vector<const torch::nn::Module*> others;
+      for (size_t i = 1; i < inputs->size(); ++i) rest.push_back(load((*inputs)[i], nullptr));
+      for (const auto& m : rest) others.push_back(m.get());
+      seamnet::nn::average_into(*first, others);
+      save(first, *out, with_sources(meta));
+    };
+    if (is_seam)
+      average(seamnet::nn::load_seam_net, seamnet::nn::save_seam_net);
+    else
+      average(seamnet::nn::load_topology_net, seamnet::nn::save_topology_net);
+    std::cout << "averaged " << inputs->size() << (is_seam ? " seam" : " topology") << " models → " << *out << "\n";
+  });
+}
+
 }  // namespace
 
 void register_train(CLI::App& app) {
@@ -143,6 +195,7 @@ void register_train(CLI::App& app) {
   register_train_topology(*train);
   register_train_seam(*train);
   register_train_matcher(*train);
+  register_train_average(*train);
 }
 
 }  // namespace seamnet::cli

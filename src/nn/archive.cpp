@@ -35,4 +35,24 @@ void load_module_checked(torch::nn::Module& module, torch::serialize::InputArchi
     SEAMNET_CHECK(b.value().sizes().vec() == expected[b.key()], path << ": buffer " << b.key() << " has the wrong shape");
 }
 
+void average_into(torch::nn::Module& target, const std::vector<const torch::nn::Module*>& others) {
+  torch::NoGradGuard no_grad;
+  auto average = [&](const std::string& what, const std::string& name, torch::Tensor& t, auto tensors_of) {
+    if (!t.is_floating_point()) return;
+    torch::Tensor sum = t.detach().clone();
+    for (const torch::nn::Module* m : others) {
+      const auto named = tensors_of(*m);
+      const torch::Tensor* o = named.find(name);
+      SEAMNET_CHECK(o != nullptr, "model average: " << what << " " << name << " missing from one of the models");
+      SEAMNET_CHECK(o->sizes() == t.sizes(), "model average: " << what << " " << name << " has another shape in one of the models");
+      sum.add_(*o);
+    }
+    t.copy_(sum / static_cast<double>(others.size() + 1));
+  };
+  for (auto& p : target.named_parameters())
+    average("parameter", p.key(), p.value(), [](const torch::nn::Module& m) { return m.named_parameters(); });
+  for (auto& b : target.named_buffers())
+    average("buffer", b.key(), b.value(), [](const torch::nn::Module& m) { return m.named_buffers(); });
+}
+
 }  // namespace seamnet::nn

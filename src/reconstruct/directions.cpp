@@ -26,8 +26,9 @@ std::set<int> neighbours(const std::vector<Seam>& seams, size_t skip, int panel,
   return out;
 }
 
-bool sewn(const std::vector<Seam>& seams, int c, int d) {
-  return std::any_of(seams.begin(), seams.end(), [&](const Seam& s) {
+// Number of seams between panels c and d (either way round).
+long seams_between(const std::vector<Seam>& seams, int c, int d) {
+  return std::count_if(seams.begin(), seams.end(), [&](const Seam& s) {
     return (s.panel_a == c && s.panel_b == d) || (s.panel_a == d && s.panel_b == c);
   });
 }
@@ -51,7 +52,7 @@ int junction_agreement(const std::vector<Seam>& seams, size_t k, bool reversed, 
     if (c.empty() || d.empty()) continue;
     bool agree = false;
     for (int x : c)
-      for (int y : d) agree = agree || x == y || sewn(seams, x, y);
+      for (int y : d) agree = agree || x == y || seams_between(seams, x, y) > 0;
     score += agree ? 1 : -1;
   }
   return score;
@@ -64,10 +65,7 @@ int orient_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& b
   for (size_t k = 0; k < seams.size(); ++k) {
     const Seam& s = seams[k];
     if (s.panel_a == s.panel_b || !s.reversed) continue;
-    const auto same_pair = std::count_if(seams.begin(), seams.end(), [&](const Seam& t) {
-      return (t.panel_a == s.panel_a && t.panel_b == s.panel_b) || (t.panel_a == s.panel_b && t.panel_b == s.panel_a);
-    });
-    if (same_pair != 1) continue;
+    if (seams_between(seams, s.panel_a, s.panel_b) != 1) continue;
     // Decided on the seams as they came: the neighbour sets do not depend on directions.
     const int forward = junction_agreement(seams, k, false, boundaries, options);
     const int reverse = junction_agreement(seams, k, true, boundaries, options);

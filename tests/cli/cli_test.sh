@@ -169,6 +169,19 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   grep -q '"stitches"' "$TMP/pred.json" && grep -q '"seamnet"' "$TMP/pred.json" && [ -s "$TMP/pred.svg" ] \
     && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL predict-good: output incomplete"; }
   check predict-reads-output 0 "$BIN" info "$TMP/pred.json"
+  # train average: the mean of models of one kind; mixed kinds, missing and garbage files refused.
+  M="$DATA/../../models"
+  check train-average 0 "$BIN" train average "$M/topology.pt" "$M/topology.pt" -o "$TMP/avg.pt"
+  expect_output train-average "averaged 2 topology models"
+  check train-average-reads 0 "$BIN" train average "$TMP/avg.pt" "$M/topology.pt" -o "$TMP/avg2.pt"
+  check train-average-mixed 1 "$BIN" train average "$M/topology.pt" "$M/seam.pt" -o "$TMP/avg_mixed.pt"
+  expect_output train-average-mixed "seam.pt"
+  expect_absent train-average-mixed "$TMP/avg_mixed.pt"
+  check train-average-missing 1 "$BIN" train average "$M/seam.pt" "$TMP/nope.pt" -o "$TMP/avg_missing.pt"
+  expect_absent train-average-missing "$TMP/avg_missing.pt"
+  check train-average-garbage 1 "$BIN" train average "$TMP/garbage.json" "$M/seam.pt" -o "$TMP/avg_garbage.pt"
+  expect_output train-average-garbage "neither a seam model"
+  check train-average-one 114 "$BIN" train average "$M/seam.pt" -o "$TMP/avg_one.pt"
   check predict-max-partners 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred2.json" --max-partners 1 -j 1
   # No identical panels in this pattern: --no-ring changes nothing.
   check predict-no-ring 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nr.json" --no-ring -j 1

@@ -18,6 +18,7 @@
 
 #include "nn_test_util.h"
 #include "seamnet/core/error.h"
+#include "seamnet/nn/archive.h"
 #include "seamnet/nn/seam_net.h"
 #include "seamnet/nn/topology_net.h"
 
@@ -500,6 +501,36 @@ TEST_F(SeamNetTest, SaveLoadRebuildsTheNetWithItsMetadata) {
                     (dir / "topology.pt").string());
   EXPECT_THROW(load_seam_net((dir / "topology.pt").string()), seamnet::Error);
   fs::remove_all(dir);
+}
+
+// Weight averaging (nn/archive.h): every float tensor becomes the mean over the models; a model
+// averaged with copies of itself is unchanged; models of other shapes are refused by name.
+TEST_F(SeamNetTest, AverageIntoTakesTheMeanOfEveryTensor) {
+  const SeamNetOptions o = tiny_options();
+  SeamNet a(o), b(o), c(o), a_copy(o);
+  torch::NoGradGuard no_grad;
+  auto copy_weights = [](SeamNet& to, const SeamNet& from) {
+    auto src = from->named_parameters();
+    for (auto& p : to->named_parameters()) p.value().copy_(src[p.key()]);
+    auto bsrc = from->named_buffers();
+    for (auto& q : to->named_buffers()) q.value().copy_(bsrc[q.key()]);
+  };
+  copy_weights(a_copy, a);
+  SeamNet mean(o);
+  copy_weights(mean, a);
+  average_into(*mean, {b.get(), c.get()});
+  const auto pa = a->named_parameters(), pb = b->named_parameters(), pc = c->named_parameters();
+  for (const auto& p : mean->named_parameters())
+    EXPECT_TRUE(torch::allclose(p.value(), (pa[p.key()] + pb[p.key()] + pc[p.key()]) / 3.0, 1e-6, 1e-6)) << p.key();
+
+  SeamNet self(o);
+  copy_weights(self, a);
+  average_into(*self, {a_copy.get(), a.get()});
+  for (const auto& p : self->named_parameters())
+    EXPECT_TRUE(torch::allclose(p.value(), pa[p.key()], 1e-6, 1e-6)) << p.key();
+
+  SeamNet wider(tiny_options().edge_dim(64));
+  EXPECT_THROW(average_into(*mean, {wider.get()}), seamnet::Error);
 }
 
 // --- overfit on synthetic garments ---------------------------------------------------------------

@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include <string>
+#include <vector>
 
 namespace seamnet::nn {
 
@@ -16,5 +17,11 @@ void write_archive_atomic(torch::serialize::OutputArchive& archive, const std::s
 /// naming `path` and the offending tensor.
 void load_module_checked(torch::nn::Module& module, torch::serialize::InputArchive& archive,
                          const std::string& path);
+
+/// Weight averaging ("model soup"): sets every floating-point parameter and buffer of `target` to
+/// the mean of its own value and the same-named tensor of each of `others` (all built with the same
+/// options). Integer buffers (counters) keep `target`'s values. Throws seamnet::Error naming the
+/// tensor when a module lacks one of target's tensors or holds it in another shape.
+void average_into(torch::nn::Module& target, const std::vector<const torch::nn::Module*>& others);
 
 }  // namespace seamnet::nn
