@@ -43,6 +43,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                "(ablation)");
   cmd.add_flag("--no-group-candidates", f.no_groups,
                "leave pairs with interchangeable copies (equal cuffs) to their own stage-1 probability (ablation)");
+  cmd.add_flag("--no-uncross", f.no_uncross,
+               "keep a pair's two seams as reconstructed even where their junctions agree better with the partners' "
+               "sides exchanged (ablation)");
   cmd.add_flag("--no-tubes", f.no_tubes,
                "GarmentCode JSON: let a copy's claim beat an oppositely drawn twin's as any same-direction claim does, "
                "instead of joining a tube's front and back halves (ablation)");
@@ -108,6 +111,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.rescale_factors = f.rescale;
   po.junction_directions = !f.no_junction_directions;
   po.drop_disagreeing_cm = f.drop_disagreeing_cm;
+  po.uncross_seams = !f.no_uncross;
   if (f.no_rescale) po.rescale_factors.clear();
   po.unsewn_halves_whole = !f.no_unsewn_whole;
 }

@@ -1753,6 +1753,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     added += complete_by_symmetry(rec.seams, boundaries, mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry),
                                   options_.symmetry);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);
+  if (options_.uncross_seams) uncross_by_junctions(rec.seams, boundaries, options_.directions);
   if (options_.junction_directions) orient_by_junctions(rec.seams, boundaries, options_.directions, collars(out.labels));
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams.

@@ -100,4 +100,36 @@ int drop_disagreeing_seams(std::vector<Seam>& seams, const std::vector<Boundary>
   return removed;
 }
 
+int uncross_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                         const DirectionOptions& options) {
+  int swapped = 0;
+  for (size_t i = 0; i < seams.size(); ++i) {
+    const int pa = seams[i].panel_a, pb = seams[i].panel_b;
+    if (pa == pb || seams_between(seams, pa, pb) != 2) continue;
+    size_t j = i + 1;
+    while (j < seams.size() && !((seams[j].panel_a == pa && seams[j].panel_b == pb) ||
+                                 (seams[j].panel_a == pb && seams[j].panel_b == pa)))
+      ++j;
+    if (j == seams.size()) continue;  // the pair's other seam came first: already decided
+    const bool flipped = seams[j].panel_a != pa;
+    if (flipped) seams[j] = flip_sides(seams[j]);
+    Seam& s = seams[i];
+    Seam& t = seams[j];
+    const double longer = std::max(s.b.length_cm, t.b.length_cm);
+    if (std::abs(s.b.length_cm - t.b.length_cm) > options.uncross_length_tolerance * longer) continue;
+    const int as_sewn = junction_agreement(seams, i, s.reversed, boundaries, options) +
+                        junction_agreement(seams, j, t.reversed, boundaries, options);
+    std::swap(s.b, t.b);
+    const int crossed = junction_agreement(seams, i, s.reversed, boundaries, options) +
+                        junction_agreement(seams, j, t.reversed, boundaries, options);
+    if (crossed >= options.uncross_min_agreement && crossed >= as_sewn + options.uncross_margin) {
+      ++swapped;
+    } else {
+      std::swap(s.b, t.b);
+      if (flipped) t = flip_sides(t);  // left as it was stored
+    }
+  }
+  return swapped;
+}
+
 }  // namespace seamnet

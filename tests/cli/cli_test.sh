@@ -195,6 +195,7 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
     || { fail=$((fail + 1)); echo "FAIL predict-no-group-candidates: output differs without identical panels"; }
   check predict-no-junction-directions 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_njd.json" \
     --no-junction-directions -j 1
+  check predict-no-uncross 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nu.json" --no-uncross -j 1
   check predict-rescale-list 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_rs.json" --rescale 1.5,0.7 -j 1
   check predict-rescale-bad 105 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_rsb.json" --rescale 1.3,0 -j 1
   expect_absent predict-rescale-bad "$TMP/pred_rsb.json"

@@ -165,5 +165,78 @@ TEST(DropDisagreeingSeams, DropsShortSeamsThatDisagreeEitherWay) {
   EXPECT_EQ(drop_disagreeing_seams(c, b, 100.0), 0);
 }
 
+// A tube of two 40 × 50 pieces (loop: hem [0, 40], right side [40, 90], top [90, 130], left side
+// [130, 180]), each top sewn to a band (collar_front, collar_back: 40 × 10), the two bands sewn to
+// each other. Joined start to end, the front's right side belongs to the back's left side, top
+// corner to top corner; `crossed` joins it to the back's right side (top to hem) and left to left.
+std::vector<Seam> tube(bool crossed) {
+  return {
+      make_seam(kFront, 40, 50, kBack, crossed ? 40 : 130, 50),   // 0
+      make_seam(kFront, 130, 50, kBack, crossed ? 130 : 40, 50),  // 1
+      make_seam(kFront, 90, 40, kCollarFront, 0, 40),             // 2: the front's top on its band
+      make_seam(kBack, 90, 40, kCollarBack, 0, 40),               // 3: the back's top on its band
+      make_seam(kCollarFront, 40, 10, kCollarBack, 40, 10),       // 4: the bands' ends
+  };
+}
+
+TEST(UncrossByJunctions, ExchangesCrossedSides) {
+  const auto b = boundaries();
+  std::vector<Seam> s = tube(/*crossed=*/true);
+  // Crossed, no top corner meets a top corner (0 each); exchanged, both do (+1 each).
+  EXPECT_EQ(junction_agreement(s, 0, true, b) + junction_agreement(s, 1, true, b), 0);
+  EXPECT_EQ(uncross_by_junctions(s, b), 1);
+  EXPECT_EQ(s[0].panel_a, kFront);
+  EXPECT_DOUBLE_EQ(s[0].a.start_cm, 40);
+  EXPECT_DOUBLE_EQ(s[0].b.start_cm, 130);
+  EXPECT_DOUBLE_EQ(s[1].a.start_cm, 130);
+  EXPECT_DOUBLE_EQ(s[1].b.start_cm, 40);
+  EXPECT_TRUE(s[0].reversed && s[1].reversed);
+  EXPECT_EQ(junction_agreement(s, 0, true, b) + junction_agreement(s, 1, true, b), 2);
+  // Sewn right, nothing changes, and a second pass leaves the exchanged pair alone.
+  std::vector<Seam> right = tube(/*crossed=*/false);
+  EXPECT_EQ(uncross_by_junctions(right, b), 0);
+  EXPECT_DOUBLE_EQ(right[0].b.start_cm, 130);
+  EXPECT_EQ(uncross_by_junctions(s, b), 0);
+}
+
+TEST(UncrossByJunctions, FindsThePairWhicheverWayItsSeamsAreStored) {
+  const auto b = boundaries();
+  std::vector<Seam> s = tube(/*crossed=*/true);
+  s[1] = flip_sides(s[1]);  // stored back to front
+  EXPECT_EQ(uncross_by_junctions(s, b), 1);
+  EXPECT_EQ(s[1].panel_a, kFront);
+  EXPECT_DOUBLE_EQ(s[1].b.start_cm, 40);
+  // Sewn right and stored back to front: left exactly as stored.
+  std::vector<Seam> right = tube(/*crossed=*/false);
+  right[1] = flip_sides(right[1]);
+  EXPECT_EQ(uncross_by_junctions(right, b), 0);
+  EXPECT_EQ(right[1].panel_a, kBack);
+  EXPECT_DOUBLE_EQ(right[1].a.start_cm, 40);
+}
+
+TEST(UncrossByJunctions, LeavesUnequalSidesAndOtherPairsAlone) {
+  const auto b = boundaries();
+  // The back's sides differ by more than 10 %: exchanging them would change both gatherings.
+  std::vector<Seam> unequal = tube(/*crossed=*/true);
+  unequal[1].b.length_cm = 40;
+  EXPECT_EQ(uncross_by_junctions(unequal, b), 0);
+  // A third seam between the two pieces: not a two-seam tube.
+  std::vector<Seam> three = tube(/*crossed=*/true);
+  three.push_back(make_seam(kFront, 0, 10, kBack, 0, 10));
+  EXPECT_EQ(uncross_by_junctions(three, b), 0);
+  // The bands not sewn to each other: as sewn the top corners disagree (−1 each), exchanged they
+  // meet nothing (0): no evidence for the exchange, kept.
+  std::vector<Seam> open = tube(/*crossed=*/false);
+  open.pop_back();
+  EXPECT_EQ(junction_agreement(open, 0, true, b) + junction_agreement(open, 1, true, b), -2);
+  EXPECT_EQ(uncross_by_junctions(open, b), 0);
+  EXPECT_DOUBLE_EQ(open[0].b.start_cm, 130);
+  // A margin above what the junctions can give: nothing exchanged.
+  DirectionOptions strict;
+  strict.uncross_margin = 3;
+  std::vector<Seam> s = tube(/*crossed=*/true);
+  EXPECT_EQ(uncross_by_junctions(s, b, strict), 0);
+}
+
 }  // namespace
 }  // namespace seamnet

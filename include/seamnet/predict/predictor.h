@@ -203,6 +203,9 @@ struct PredictorOptions {
   /// (a collar stand on its neckline) is turned; the last step. Measured in docs/RESULTS.md
   /// ("Session 16").
   bool junction_directions = true;
+  /// Before that, a pair's two seams joined side to wrong side are exchanged where the junctions say
+  /// so (uncross_by_junctions, reconstruct/directions.h). Measured in docs/RESULTS.md ("Session 17").
+  bool uncross_seams = true;
   /// Seams that disagree with their junctions either way and are at most this long are dropped
   /// before band ends are closed (drop_disagreeing_seams; 0: none). Measured in docs/RESULTS.md
   /// ("Session 16").

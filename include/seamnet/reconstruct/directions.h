@@ -36,6 +36,13 @@ struct DirectionOptions {
   /// drop_disagreeing_seams: a seam that disagrees as joined is dropped when the other way agrees at
   /// most this much.
   int drop_max_other = -1;
+  /// uncross_by_junctions: the two seams' B sides may differ in length by this share of the longer …
+  double uncross_length_tolerance = 0.1;
+  /// … and the exchanged sides must agree with the junctions by at least this much more …
+  int uncross_margin = 2;
+  /// … and at least this much in all (a seam missed elsewhere makes the sides as sewn disagree
+  /// without making the exchanged ones agree).
+  int uncross_min_agreement = 1;
 };
 
 /// Agreement of seam `k`'s two ends with its neighbours when joined `reversed` (start to end) or
@@ -62,5 +69,15 @@ int orient_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& b
 /// both sides: no ground-truth seam of the training split does. Returns the number removed.
 int drop_disagreeing_seams(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries, double max_length_cm,
                            const DirectionOptions& options = {});
+
+/// Two seams between one pair of panels (a skirt's two side seams, a cuff's two halves) can join
+/// each side of A to the wrong side of B: both readings close a tube, and stage 2's maps of
+/// symmetric pieces do not tell them apart. When the pair has exactly two seams whose B sides are
+/// as long as each other (uncross_length_tolerance), their B sides are exchanged if that makes the
+/// summed junction_agreement of the two (each in its own direction) larger by uncross_margin and
+/// at least uncross_min_agreement. Knots,
+/// directions and confidences stay with the A sides. Returns the number of pairs exchanged.
+int uncross_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                         const DirectionOptions& options = {});
 
 }  // namespace seamnet
