@@ -75,8 +75,9 @@ int drop_disagreeing_seams(std::vector<Seam>& seams, const std::vector<Boundary>
 /// symmetric pieces do not tell them apart. When the pair has exactly two seams whose B sides are
 /// as long as each other (uncross_length_tolerance), their B sides are exchanged if that makes the
 /// summed junction_agreement of the two (each in its own direction) larger by uncross_margin and
-/// at least uncross_min_agreement. Knots,
-/// directions and confidences stay with the A sides. Returns the number of pairs exchanged.
+/// at least uncross_min_agreement. Knots, directions and confidences stay with the A sides (an
+/// exchanged pair's second seam is stored from the first one's A panel). Returns the number of
+/// pairs exchanged.
 int uncross_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                          const DirectionOptions& options = {});
 
