@@ -157,21 +157,21 @@ void register_train_average(CLI::App& train) {
       j["averaged_from"] = *inputs;
       return j.dump();
     };
-    // The kind is the one the first file loads as.
-    bool is_seam = true;
+    // The kind is the one the first file loads as; that net is the one averaged into.
+    seamnet::nn::SeamNet seam(nullptr);
+    seamnet::nn::TopologyNet topology(nullptr);
     try {
-      seamnet::nn::load_seam_net(inputs->front(), &meta);
+      seam = seamnet::nn::load_seam_net(inputs->front(), &meta);
     } catch (const seamnet::Error& as_seam) {
-      is_seam = false;
       try {
-        seamnet::nn::load_topology_net(inputs->front(), &meta);
+        topology = seamnet::nn::load_topology_net(inputs->front(), &meta);
       } catch (const seamnet::Error& as_topology) {
         throw seamnet::Error(inputs->front() + ": neither a seam model (" + as_seam.what() + ") nor a topology model (" +
                              as_topology.what() + ")");
       }
     }
-    auto average = [&](auto load, auto save) {
-      auto first = load(inputs->front(), &meta);
+    const bool is_seam = !seam.is_empty();
+    auto average = [&](auto first, auto load, auto save) {
       std::vector<decltype(first)> rest;
       std::vector<const torch::nn::Module*> others;
       for (size_t i = 1; i < inputs->size(); ++i) rest.push_back(load((*inputs)[i], nullptr));
@@ -180,9 +180,9 @@ void register_train_average(CLI::App& train) {
       save(first, *out, with_sources(meta));
     };
     if (is_seam)
-      average(seamnet::nn::load_seam_net, seamnet::nn::save_seam_net);
+      average(seam, seamnet::nn::load_seam_net, seamnet::nn::save_seam_net);
     else
-      average(seamnet::nn::load_topology_net, seamnet::nn::save_topology_net);
+      average(topology, seamnet::nn::load_topology_net, seamnet::nn::save_topology_net);
     std::cout << "averaged " << inputs->size() << (is_seam ? " seam" : " topology") << " models → " << *out << "\n";
   });
 }
