@@ -12,6 +12,7 @@
 #include "seamnet/core/file_util.h"
 #include "seamnet/io/garmentcode.h"
 #include "seamnet/io/load.h"
+#include "seamnet/pattern/halves.h"
 
 namespace seamnet::cli {
 
@@ -23,6 +24,7 @@ struct ConvertArgs {
   std::string format;
   std::string size;
   bool strict = false;
+  bool join_halves = false;
   bool quiet = false;
 };
 
@@ -35,6 +37,12 @@ void run_convert(const ConvertArgs& a) {
   lo.size = a.size;
   lo.strict = a.strict;
   Pattern pattern = load_pattern(a.input, lo);
+  int joined = 0;
+  if (a.join_halves) {
+    JoinedPattern j = seamnet::join_halves(pattern);
+    pattern = std::move(j.pattern);
+    joined = j.joined_count;
+  }
   const std::string fmt = a.format.empty() ? file_extension(a.input) : a.format;
   GarmentCodeWriteOptions wo;
   if (fmt != "json") wo.units_in_meter = 100;
@@ -43,7 +51,9 @@ void run_convert(const ConvertArgs& a) {
     for (const std::string& w : pattern.warnings) std::cerr << "seamnet: warning: " << w << "\n";
     std::cout << "wrote " << a.output << ": " << pattern.panels.size() << " panel"
               << (pattern.panels.size() == 1 ? "" : "s") << ", " << pattern.stitches.size() << " stitch"
-              << (pattern.stitches.size() == 1 ? "" : "es") << "\n";
+              << (pattern.stitches.size() == 1 ? "" : "es");
+    if (a.join_halves) std::cout << " (" << joined << " pair" << (joined == 1 ? "" : "s") << " of halves joined)";
+    std::cout << "\n";
   }
 }
 
@@ -58,6 +68,9 @@ void register_convert(CLI::App& app) {
   cmd->add_option("--format", args->format, "Input format, when the extension does not tell")
       ->check(CLI::IsMember({"json", "dxf", "svg"}, CLI::ignore_case));
   cmd->add_option("--size", args->size, "DXF: graded size to take (default: the sample size)");
+  cmd->add_flag("--join-halves", args->join_halves,
+                "Join panels sewn along one straight edge each (GarmentCode's halves) into whole pieces, as "
+                "`dataset build --joined` does for training; stitches follow");
   cmd->add_flag("--strict", args->strict, "Reject self-intersecting boundaries instead of warning");
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success (warnings included)");
   cmd->callback([args]() { run_convert(*args); });

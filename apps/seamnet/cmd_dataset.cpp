@@ -30,6 +30,8 @@ struct BuildArgs {
   std::string split;
   int threads = 1;
   int augment_copies = 0;
+  bool joined = false;
+  double join_probability = 1.0;
   raster::GarmentInputOptions options;
   bool quiet = false;
 };
@@ -69,6 +71,8 @@ void run_build(const BuildArgs& a) {
   o.input = a.options;
   o.threads = a.threads;
   o.augment_copies = a.augment_copies;
+  o.joined_copies = a.joined;
+  o.join_probability = a.join_probability;
   const auto t0 = std::chrono::steady_clock::now();
   if (!a.quiet) {
     o.progress = [t0](size_t done, size_t total) {
@@ -83,7 +87,9 @@ void run_build(const BuildArgs& a) {
   raster::DatasetBuildSummary sum = raster::build_dataset(entries, a.split.empty() ? nullptr : &split, a.output, o);
   for (const std::string& f : sum.failures) std::cerr << "seamnet: warning: skipped " << f << "\n";
   if (a.quiet) return;
-  std::cout << "patterns " << sum.patterns << ", panels " << sum.panels << ", pairs " << sum.pairs
+  std::cout << "patterns " << sum.patterns;
+  if (sum.joined) std::cout << " (" << sum.joined << " joined copies)";
+  std::cout << ", panels " << sum.panels << ", pairs " << sum.pairs
             << ", GT seam pairs " << sum.seam_pairs << ", failed " << sum.failures.size();
   if (sum.skipped) std::cout << ", not in split " << sum.skipped;
   std::cout << ", " << std::fixed << std::setprecision(1) << sum.seconds << " s (" << a.threads << " thread"
@@ -133,6 +139,11 @@ void register_dataset(CLI::App& app) {
   build->add_option("--split", b->split, "Split file (train/val ids); without it: one all.snc")->check(CLI::ExistingFile);
   build->add_option("-j,--threads", b->threads, "Worker threads")->check(CLI::Range(1, 256))->capture_default_str();
   build->add_option("--augment-copies", b->augment_copies, "Augmented copies per training garment")->check(CLI::Range(0, 100));
+  build->add_flag("--joined", b->joined,
+                  "Also a copy of every training garment with halves sewn along a straight seam joined into "
+                  "whole pieces (the 2021 templates' and CAD's cut-on-fold pieces)");
+  build->add_option("--join-probability", b->join_probability, "With --joined: chance that each eligible seam is joined")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   add_raster_options(build, b->options);
   build->add_flag("-q,--quiet", b->quiet, "No progress bar or summary");
   build->callback([b]() { run_build(*b); });

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "seamnet/core/error.h"
 #include "seamnet/geometry/boundary.h"
+#include "seamnet/pattern/labels.h"
 
 namespace seamnet {
 namespace {
@@ -229,6 +231,136 @@ std::string on_wholes(const std::string& message, const HalvedPattern& halved, c
       out.replace(at, from.size(), to);
   }
   return out;
+}
+
+// --- join_halves -----------------------------------------------------------------------------------
+
+namespace {
+
+// Whether every point of the panel's outline lies left (side > 0) or right (side < 0) of the line
+// through p0 along the unit vector d, up to `tol` across it.
+bool on_one_side(const Panel& panel, const Vec2& p0, const Vec2& d, double side, double tol) {
+  for (const Edge& e : panel.edges)
+    for (const Vec2& q : e.curve.flatten(0.01))
+      if (side * cross(d, q - p0) < -tol) return false;
+  return true;
+}
+
+// The panel `a` joined with `b` along a's edge ea and b's edge eb; new edge index of each old one
+// (−1 for the joined edges) in map_a / map_b. Empty optional-like: false when the geometry forbids.
+bool join_two(const Panel& a, int ea, const Panel& b, int eb, const JoinOptions& o, Panel* out,
+              std::vector<int>* map_a, std::vector<int>* map_b) {
+  const Edge& ca = a.edges[static_cast<size_t>(ea)];
+  const Edge& cb = b.edges[static_cast<size_t>(eb)];
+  if (ca.curve.kind() != CurveKind::kLine || cb.curve.kind() != CurveKind::kLine) return false;
+  const double la = ca.curve.length(), lb = cb.curve.length();
+  if (la < o.min_length_cm || std::abs(la - lb) > o.length_tolerance_cm) return false;
+  const bool ccw = a.signed_area() > 0;
+  Panel bt = b;
+  if ((bt.signed_area() > 0) != ccw) bt.transform(0.0, Vec2::Zero(), /*mirror_x=*/true);
+  const Vec2 a0 = ca.curve.start(), a1 = ca.curve.end();
+  const Vec2 b0 = bt.edges[static_cast<size_t>(eb)].curve.start(), b1 = bt.edges[static_cast<size_t>(eb)].curve.end();
+  // b0 → a1, b1 → a0: a turn, then a shift.
+  const Vec2 da = a0 - a1, db = b1 - b0;
+  bt.transform(std::atan2(da.y(), da.x()) - std::atan2(db.y(), db.x()));
+  bt.transform(0.0, a1 - bt.edges[static_cast<size_t>(eb)].curve.start());
+  const Vec2 d = (a1 - a0).normalized();
+  const double side = ccw ? 1.0 : -1.0;  // a's inside is left of a0 → a1 when it runs counter-clockwise
+  if (!on_one_side(a, a0, d, side, o.side_tolerance_cm) || !on_one_side(bt, a0, d, -side, o.side_tolerance_cm))
+    return false;
+
+  const int na = static_cast<int>(a.edges.size()), nb = static_cast<int>(bt.edges.size());
+  map_a->assign(static_cast<size_t>(na), -1);
+  map_b->assign(static_cast<size_t>(nb), -1);
+  std::vector<Edge> edges;
+  std::vector<Vec2> starts;
+  for (int i = 1; i < na; ++i) {
+    const int k = (ea + i) % na;
+    (*map_a)[static_cast<size_t>(k)] = static_cast<int>(edges.size());
+    starts.push_back(a.vertices[static_cast<size_t>(a.edges[static_cast<size_t>(k)].v0)]);
+    edges.push_back(a.edges[static_cast<size_t>(k)]);
+  }
+  for (int i = 1; i < nb; ++i) {
+    const int k = (eb + i) % nb;
+    (*map_b)[static_cast<size_t>(k)] = static_cast<int>(edges.size());
+    // The first of b's edges starts where a's loop left off (a0), exactly.
+    starts.push_back(i == 1 ? a0 : bt.vertices[static_cast<size_t>(bt.edges[static_cast<size_t>(k)].v0)]);
+    edges.push_back(bt.edges[static_cast<size_t>(k)]);
+  }
+  *out = a;
+  out->vertices = starts;
+  const int n = static_cast<int>(edges.size());
+  for (int k = 0; k < n; ++k) {
+    edges[static_cast<size_t>(k)].v0 = k;
+    edges[static_cast<size_t>(k)].v1 = (k + 1) % n;
+  }
+  out->edges = std::move(edges);
+  out->marks = PanelMarks{};
+  validate_panel(*out);
+  return true;
+}
+
+}  // namespace
+
+JoinedPattern join_halves(const Pattern& pattern, const JoinOptions& options) {
+  JoinedPattern res;
+  res.pattern = pattern;
+  Pattern& p = res.pattern;
+  std::vector<int> labels(p.panels.size());
+  for (size_t i = 0; i < p.panels.size(); ++i) labels[i] = label_from_name(p, static_cast<int>(i));
+  std::vector<bool> joined(p.panels.size(), false);
+  // One draw per stitch, up front, so that looking again after a join does not draw again.
+  std::mt19937_64 rng(options.seed);
+  std::uniform_real_distribution<double> coin(0.0, 1.0);
+  std::vector<bool> take(p.stitches.size());
+  for (size_t s = 0; s < take.size(); ++s) take[s] = coin(rng) < options.probability;
+  for (size_t s = 0; s < p.stitches.size();) {
+    const Stitch st = p.stitches[s];
+    const int pa = st.a.panel, pb = st.b.panel;
+    const size_t ua = static_cast<size_t>(pa), ub = static_cast<size_t>(pb);
+    const bool eligible = pa != pb && pa >= 0 && pb >= 0 && !joined[ua] && !joined[ub] && labels[ua] >= 0 &&
+                          labels[ua] == labels[ub];
+    Panel whole;
+    std::vector<int> map_a, map_b;
+    if (!eligible || !take[s] ||
+        !join_two(p.panels[ua], st.a.edge, p.panels[ub], st.b.edge, options, &whole, &map_a, &map_b)) {
+      ++s;
+      continue;
+    }
+    Pattern next = p;
+    next.panels[ua] = whole;
+    next.panels.erase(next.panels.begin() + pb);
+    auto panel_after = [&](int i) { return i > pb ? i - 1 : i; };
+    std::vector<Stitch> stitches;
+    std::vector<bool> take_next;
+    bool ok = true;
+    for (size_t t = 0; t < p.stitches.size(); ++t) {
+      if (t == s) continue;
+      Stitch u = p.stitches[t];
+      for (EdgeRef* r : {&u.a, &u.b}) {
+        if (r->panel == pa) *r = {panel_after(pa), map_a[static_cast<size_t>(r->edge)]};
+        else if (r->panel == pb) *r = {panel_after(pa), map_b[static_cast<size_t>(r->edge)]};
+        else r->panel = panel_after(r->panel);
+        ok = ok && r->edge >= 0;  // another stitch on a joined edge: leave the pair apart
+      }
+      stitches.push_back(u);
+      take_next.push_back(take[t]);
+    }
+    const int merged = panel_after(pa);
+    if (!ok || label_from_name(next, merged) != labels[ua]) {
+      ++s;
+      continue;
+    }
+    next.stitches = std::move(stitches);
+    p = std::move(next);
+    take = std::move(take_next);
+    labels.erase(labels.begin() + pb);
+    joined[ua] = true;
+    joined.erase(joined.begin() + pb);
+    ++res.joined_count;
+    s = 0;  // indices moved: look again from the start (joined panels are skipped)
+  }
+  return res;
 }
 
 }  // namespace seamnet

@@ -15,6 +15,7 @@
 #include "seamnet/core/error.h"
 #include "seamnet/core/file_util.h"
 #include "seamnet/io/load.h"
+#include "seamnet/pattern/halves.h"
 
 namespace seamnet::raster {
 namespace {
@@ -650,10 +651,11 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
   std::filesystem::create_directories(out_dir);
   DatasetBuildSummary sum;
 
+  constexpr int kJoined = -1;
   struct Job {
     const CorpusEntry* entry;
     int file;
-    int copy;  // 0: the garment itself; k ≥ 1: augmented copy k
+    int copy;  // 0: the garment itself; k ≥ 1: augmented copy k; kJoined: halves joined
   };
   std::vector<std::string> names;
   std::vector<Job> jobs;
@@ -663,6 +665,7 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
     for (const CorpusEntry& e : entries) {
       if (train.count(e.id)) {
         for (int k = 0; k <= options.augment_copies; ++k) jobs.push_back({&e, 0, k});
+        if (options.joined_copies) jobs.push_back({&e, 0, kJoined});
       } else if (val.count(e.id)) {
         jobs.push_back({&e, 1, 0});
       } else {
@@ -671,8 +674,10 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
     }
   } else {
     names = {"all"};
-    for (const CorpusEntry& e : entries)
+    for (const CorpusEntry& e : entries) {
       for (int k = 0; k <= options.augment_copies; ++k) jobs.push_back({&e, 0, k});
+      if (options.joined_copies) jobs.push_back({&e, 0, kJoined});
+    }
   }
 
   CacheHeader header;
@@ -689,13 +694,24 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
   struct Result {
     std::string bytes, error;
     size_t panels = 0, pairs = 0, seam_pairs = 0;
+    bool joined = false;
   };
   auto run = [&](const Job& job, Result& res) {
     try {
       Pattern p = load_pattern(job.entry->path);
       GarmentInputOptions o = options.input;
       std::string id = job.entry->id;
-      if (job.copy == 0) {
+      if (job.copy == kJoined) {
+        o.augment = AugmentOptions{};
+        JoinOptions jo;
+        jo.probability = options.join_probability;
+        jo.seed = mix_seed(options.input.augment.seed, fnv1a(job.entry->id));
+        JoinedPattern joined = join_halves(p, jo);
+        if (joined.joined_count == 0) return;  // nothing to join: no copy
+        p = std::move(joined.pattern);
+        id += "#joined";
+        res.joined = true;
+      } else if (job.copy == 0) {
         o.augment = AugmentOptions{};
       } else {
         o.augment.seed = mix_seed(mix_seed(options.input.augment.seed, fnv1a(job.entry->id)), job.copy);
@@ -733,6 +749,8 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
         sum.failures.push_back(r.error);
         continue;
       }
+      if (r.bytes.empty()) continue;  // a joined copy with nothing to join
+      if (r.joined) ++sum.joined;
       writers[jobs[i].file]->append(r.bytes);
       ++sum.patterns;
       sum.panels += r.panels;

@@ -77,6 +77,9 @@ fi
 if has_command convert; then
   check convert-bad 1 "$BIN" convert "$TMP/bad.json" -o "$TMP/c.json"
   expect_absent convert-bad "$TMP/c.json"
+  # The training augmentation, for a look: front halves joined into one piece, stitches kept.
+  check convert-join-halves 0 "$BIN" convert "$DATA/raster/front_halves.json" -o "$TMP/joined.json" --join-halves
+  expect_output convert-join-halves "2 panels, 2 stitches (1 pair of halves joined)"
 fi
 if has_command raster; then
   check raster-good 0 "$BIN" raster "$DATA/gc/two_panels.json" -o "$TMP/raster" --res 32
@@ -97,6 +100,9 @@ if has_command train; then
   check dataset-tiny 0 "$BIN" dataset build --in "$DATA/raster/corpus" --out "$TMP/tiny" --res 32 --samples 32 -q
   printf '{"seed":1,"val_fraction":0.5,"train":["tiny_a"],"val":["tiny_b"]}' >"$TMP/split.json"
   check dataset-tiny-split 0 "$BIN" dataset build --in "$DATA/raster/corpus" --out "$TMP/tiny" --res 32 --samples 32 --split "$TMP/split.json" -q
+  # --joined adds nothing here (no halves sewn along a straight edge in the tiny corpus).
+  check dataset-tiny-joined 0 "$BIN" dataset build --in "$DATA/raster/corpus" --out "$TMP/tiny_joined" --res 32 --samples 32 --split "$TMP/split.json" --joined
+  expect_output dataset-tiny-joined "train.snc: 1 garments"
   check train-tiny 0 "$BIN" train topology --cache "$TMP/tiny" --out "$TMP/t.pt" --epochs 1 --width-mult 0.25 --depth-mult 0.25 --hidden-dim 16 --head-dim 4 -j 1 -q
   expect_output train-tiny "LA(%)"
   check eval-topology 0 "$BIN" eval topology --cache "$TMP/tiny" --model "$TMP/t.pt" --json "$TMP/t.json" -j 1 \

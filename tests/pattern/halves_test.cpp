@@ -9,6 +9,7 @@
 
 #include "test_patterns.h"
 #include "seamnet/geometry/boundary.h"
+#include "seamnet/pattern/labels.h"
 
 namespace seamnet {
 namespace {
@@ -250,6 +251,135 @@ TEST(FromCadOrSvg, NamedByTheSourceFormat) {
   EXPECT_TRUE(from_cad_or_svg(p));
   p.extra["properties"]["source_format"] = "GarmentCode";
   EXPECT_FALSE(from_cad_or_svg(p));
+}
+
+// --- join_halves ---------------------------------------------------------------------------------
+
+// GarmentCode-style front halves: the right one counter-clockwise with its centre line x = 0 as
+// edge 4 (top to bottom); the left one its mirror image, also counter-clockwise, with the centre
+// line as edge 1 (bottom to top), and laid out elsewhere, turned. Edge 0 is the hem of both, the
+// side is edge 1 of the right half and edge 4 of the left.
+Panel right_front() {
+  return polygon("right_ftorso", {{0, 0}, {20, 0}, {20, 30}, {8, 50}, {0, 46}});
+}
+Panel left_front() {
+  Panel p = polygon("left_ftorso", {{-20, 0}, {0, 0}, {0, 46}, {-8, 50}, {-20, 30}});
+  p.transform(0.5, Vec2(100, 5));
+  return p;
+}
+Pattern fronts_and_band() {
+  Pattern p;
+  p.panels = {right_front(), rect("wb_front", 0, -20, 40, 6), left_front()};
+  p.stitches = {{{0, 4}, {2, 1}, false},   // centre front
+                {{0, 0}, {1, 2}, false},   // right hem to the band
+                {{2, 0}, {1, 0}, false},   // left hem to the band
+                {{0, 1}, {2, 4}, false}};  // the sides to each other: a tube
+  return p;
+}
+double edge_length(const Pattern& p, const EdgeRef& r) {
+  return p.panels[static_cast<size_t>(r.panel)].edges[static_cast<size_t>(r.edge)].curve.length();
+}
+
+TEST(JoinHalves, JoinsMirrorHalvesIntoOneSymmetricPieceAndMovesTheirStitches) {
+  const Pattern in = fronts_and_band();
+  const JoinedPattern j = join_halves(in);
+  ASSERT_EQ(j.joined_count, 1);
+  const Pattern& out = j.pattern;
+  ASSERT_EQ(out.panels.size(), 2u);
+  const Panel& whole = out.panels[0];
+  EXPECT_EQ(whole.name, "right_ftorso");
+  EXPECT_EQ(out.panels[1].name, "wb_front");
+  EXPECT_NO_THROW(validate_panel(whole));
+  ASSERT_EQ(whole.edges.size(), 8u);  // 4 + 4: the centre edges are gone
+  EXPECT_NEAR(whole.perimeter(), in.panels[0].perimeter() + in.panels[2].perimeter() - 2 * 46, 1e-9);
+  EXPECT_NEAR(whole.signed_area(), in.panels[0].signed_area() + in.panels[2].signed_area(), 1e-9);
+  EXPECT_GT(whole.signed_area(), 0);  // the first half's loop direction
+  // The right half did not move, and the left one lies as its mirror image about x = 0.
+  for (const Vec2& v : whole.vertices) {
+    bool mirrored = false;
+    for (const Vec2& w : whole.vertices) mirrored = mirrored || (w - Vec2(-v.x(), v.y())).norm() < 1e-9;
+    EXPECT_TRUE(mirrored) << v.transpose();
+  }
+  EXPECT_EQ(whole.vertices[0], Vec2(0, 0));  // the loop starts where the centre line ended
+  for (size_t k = 0; k < whole.edges.size(); ++k)
+    EXPECT_LT((whole.edges[k].curve.start() - whole.vertices[static_cast<size_t>(whole.edges[k].v0)]).norm(), 1e-9);
+  // The three other stitches, in order, on the same stretches (equal lengths); the sides' stitch
+  // is now a self-stitch of the whole piece.
+  ASSERT_EQ(out.stitches.size(), 3u);
+  for (size_t t = 0; t < 3; ++t) {
+    EXPECT_NEAR(edge_length(out, out.stitches[t].a), edge_length(in, in.stitches[t + 1].a), 1e-9) << t;
+    EXPECT_NEAR(edge_length(out, out.stitches[t].b), edge_length(in, in.stitches[t + 1].b), 1e-9) << t;
+  }
+  // Whole edges 0–3: the right half's 0–3; 4–7: the left half's 2, 3, 4, 0.
+  EXPECT_EQ(out.stitches[0].a, (EdgeRef{0, 0}));
+  EXPECT_EQ(out.stitches[0].b, (EdgeRef{1, 2}));
+  EXPECT_EQ(out.stitches[1].a, (EdgeRef{0, 7}));
+  EXPECT_EQ(out.stitches[2].a, (EdgeRef{0, 1}));
+  EXPECT_EQ(out.stitches[2].b, (EdgeRef{0, 6}));
+  EXPECT_EQ(label_from_name(out, 0), label_from_name(in, 0));
+}
+
+TEST(JoinHalves, LeavesCurvedUnequalOverlappingAndDifferentlyLabelledPairsApart) {
+  // Without the sides' stitch (itself straight and equal: it would join the halves instead).
+  auto fronts_and_band = []() {
+    Pattern p = seamnet::fronts_and_band();
+    p.stitches.pop_back();
+    EXPECT_EQ(join_halves(p).joined_count, 1);
+    return p;
+  };
+  {  // the centre line curved
+    Pattern p = fronts_and_band();
+    Edge& e = p.panels[0].edges[4];
+    e.curve = Curve::quadratic(e.curve.start(), Vec2(-2, 23), e.curve.end());
+    EXPECT_EQ(join_halves(p).joined_count, 0);
+  }
+  {  // a sleeve and a torso
+    Pattern p = fronts_and_band();
+    p.panels[2].name = "left_sleeve_f";
+    EXPECT_EQ(join_halves(p).joined_count, 0);
+  }
+  {  // the edges' lengths differ
+    Pattern p = fronts_and_band();
+    p.panels[0] = polygon("right_ftorso", {{0, 0}, {20, 0}, {20, 30}, {8, 50}, {0, 47}});
+    EXPECT_EQ(join_halves(p).joined_count, 0);
+  }
+  {  // the right half reaches across its centre line: the joined outline would overlap itself
+    Pattern p = fronts_and_band();
+    p.panels[0] = polygon("right_ftorso", {{0, 0}, {20, 0}, {20, 30}, {-3, 50}, {0, 46}});
+    EXPECT_EQ(join_halves(p).joined_count, 0);
+  }
+  {  // probability 0
+    JoinOptions o;
+    o.probability = 0;
+    EXPECT_EQ(join_halves(fronts_and_band(), o).joined_count, 0);
+  }
+}
+
+TEST(JoinHalves, JoinsEachPanelOnceAndTheSeedDecides) {
+  // Two tubes' worth of halves: each pair joins, a joined piece is not joined again.
+  Pattern p = fronts_and_band();
+  Pattern q = fronts_and_band();
+  for (Panel& panel : q.panels) panel.name = "back_" + panel.name;
+  for (Panel& panel : q.panels) panel.name = panel.name == "back_right_ftorso" ? "right_btorso"
+                                           : panel.name == "back_left_ftorso"  ? "left_btorso" : "wb_back";
+  for (Stitch s : q.stitches) {
+    s.a.panel += 3;
+    s.b.panel += 3;
+    p.stitches.push_back(s);
+  }
+  p.panels.insert(p.panels.end(), q.panels.begin(), q.panels.end());
+  EXPECT_EQ(join_halves(p).joined_count, 2);
+  JoinOptions o;
+  o.probability = 0.5;
+  int joined = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    o.seed = seed;
+    const int n = join_halves(p, o).joined_count;
+    EXPECT_EQ(n, join_halves(p, o).joined_count);  // same seed, same joins
+    joined += n;
+  }
+  EXPECT_GT(joined, 5);
+  EXPECT_LT(joined, 35);
 }
 
 }  // namespace

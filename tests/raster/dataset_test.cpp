@@ -10,6 +10,7 @@
 #include "seamnet/core/file_util.h"
 #include "seamnet/io/garmentcode.h"
 #include "seamnet/raster/dataset.h"
+#include "../test_patterns.h"
 
 namespace seamnet::raster {
 namespace {
@@ -203,6 +204,45 @@ TEST(DatasetBuild, OutputDoesNotDependOnThreadCount) {
   EXPECT_EQ(train.read(0).id, "tiny_a");
   EXPECT_EQ(train.read(2).id, "tiny_a#aug2");
   EXPECT_NE(train.read(1).panels[0].mask_bits, train.read(0).panels[0].mask_bits);
+}
+
+TEST(DatasetBuild, JoinedCopiesForTrainingGarmentsWithHalves) {
+  // A corpus of two: front halves sewn at the centre and to a band (joinable), and tiny_a (not).
+  using testing_patterns::polygon;
+  using testing_patterns::rect;
+  const std::string corpus = temp_dir("joined_corpus");
+  Pattern p;
+  p.panels = {polygon("right_ftorso", {{0, 0}, {20, 0}, {20, 30}, {8, 50}, {0, 46}}),
+              rect("wb_front", 0, -20, 40, 6),
+              polygon("left_ftorso", {{-20, 0}, {0, 0}, {0, 46}, {-8, 50}, {-20, 30}})};
+  p.stitches = {{{0, 4}, {2, 1}, false}, {{0, 0}, {1, 2}, false}, {{2, 0}, {1, 0}, false}};
+  write_garmentcode(p, corpus + "/halves_specification.json");
+  std::filesystem::copy_file(kCorpus + "/tiny_a_specification.json", corpus + "/tiny_a_specification.json");
+  write_bytes(corpus + "/index.csv", "id,upper,bottom,waistband\nhalves,Shirt,null,null\ntiny_a,null,PencilSkirt,StraightWB\n");
+  Split split;
+  split.train = {"halves", "tiny_a"};
+  DatasetBuildOptions o;
+  o.input.raster.res_px = 32;
+  o.input.raster.samples = 64;
+  o.joined_copies = true;
+  const std::string dir = temp_dir("joined");
+  const DatasetBuildSummary s = build_dataset(read_corpus(corpus), &split, dir, o);
+  EXPECT_TRUE(s.failures.empty());
+  EXPECT_EQ(s.patterns, 3u);
+  EXPECT_EQ(s.joined, 1u);
+  CacheReader train(dir + "/train.snc");
+  ASSERT_EQ(train.size(), 3u);
+  EXPECT_EQ(train.read(0).id, "halves");
+  EXPECT_EQ(train.read(0).panel_count(), 3);
+  const CachedGarment joined = train.read(1);
+  EXPECT_EQ(joined.id, "halves#joined");
+  ASSERT_EQ(joined.panel_count(), 2);
+  EXPECT_EQ(joined.panels[0].label, train.read(0).panels[0].label);
+  // Seams per ordered pair: 6 on the halves (each half with the band and with the other half), 2
+  // on the joined copy (the whole piece with the band): the centre seam is gone.
+  EXPECT_EQ(train.read(0).seams.size(), 6u);
+  EXPECT_EQ(joined.seams.size(), 2u);
+  EXPECT_EQ(train.read(2).id, "tiny_a");  // nothing to join: no copy
 }
 
 TEST(DatasetSplit, StratifiedDeterministicAndRoundTrips) {

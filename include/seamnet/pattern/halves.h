@@ -12,6 +12,7 @@
 /// fold and carries no seam, and a seam between the two halves of one piece becomes a self-stitch
 /// of that piece (a one-piece sleeve's underarm).
 
+#include <cstdint>
 #include <vector>
 
 #include "seamnet/pattern/pattern.h"
@@ -80,5 +81,37 @@ std::vector<Seam> seams_on_wholes(const HalvedPattern& halved, const Pattern& in
 /// A message about panels of `halved.pattern` in the input's words: every quoted half's name
 /// ('<name>#1', '<name>#2') becomes '<name>' (half), since the halves exist only inside seamnet.
 std::string on_wholes(const std::string& message, const HalvedPattern& halved, const Pattern& input);
+
+// --- The converse, for training: halves joined into whole pieces -----------------------------------
+
+/// Training augmentation (dataset build --joined): GarmentCode draws cut-on-fold pieces as halves,
+/// the 2021 templates and CAD exports draw them whole (a T-shirt front, a one-piece cuff), and the
+/// networks only ever saw halves. join_halves glues two panels that GarmentCode sews along one
+/// straight whole edge each into one piece, as a pattern maker would cut it: the second panel is
+/// moved (mirrored first when its loop runs the other way) so that its edge lies on the first's,
+/// and the loop runs along the first panel, then the second. The seam between them disappears;
+/// their other seams follow them (a second seam between the two becomes a self-stitch: a cuff's
+/// other side). Lengths and the correspondence of every remaining seam are unchanged.
+struct JoinOptions {
+  double min_length_cm = 5.0;         ///< shorter straight seams stay
+  double length_tolerance_cm = 0.05;  ///< the two edges' lengths may differ by this
+  /// Each panel must lie on its own side of the seam's line (no point of it further across than
+  /// this), so the joined outline does not overlap itself.
+  double side_tolerance_cm = 0.05;
+  /// Each eligible seam is joined with this probability (seeded by `seed`); a panel joins once.
+  double probability = 1.0;
+  uint64_t seed = 1;
+};
+
+struct JoinedPattern {
+  Pattern pattern;
+  int joined_count = 0;
+};
+
+/// Joins, in stitch order, every eligible stitch: two different panels with the same known
+/// ground-truth label (label_from_name, unchanged by the join), each side one whole straight
+/// edge, equally long (JoinOptions). The joined piece keeps the first panel's name, placement,
+/// loop direction and fields; the panels keep their order with the second one removed.
+JoinedPattern join_halves(const Pattern& pattern, const JoinOptions& options = {});
 
 }  // namespace seamnet

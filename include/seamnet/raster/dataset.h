@@ -167,12 +167,18 @@ struct DatasetBuildOptions {
   int threads = 1;
   /// Extra augmented copies of every training garment (ids "<id>#aug<k>"); needs input.augment flags.
   int augment_copies = 0;
+  /// Also a copy of every training garment with its halves joined into whole pieces (join_halves,
+  /// pattern/halves.h; id "<id>#joined"), where any pair qualifies; garments with none add nothing.
+  bool joined_copies = false;
+  /// join_halves' probability per eligible seam (its seed comes from the garment id).
+  double join_probability = 1.0;
   /// Called from the calling thread as garments finish: (done, total).
   std::function<void(size_t, size_t)> progress;
 };
 
 struct DatasetBuildSummary {
   size_t patterns = 0;     ///< garments written (augmented copies included)
+  size_t joined = 0;       ///< of which joined copies (DatasetBuildOptions::joined_copies)
   size_t panels = 0;
   size_t pairs = 0;        ///< unordered panel pairs, N(N−1)/2 per garment
   size_t seam_pairs = 0;   ///< ordered pairs with a GT seam
