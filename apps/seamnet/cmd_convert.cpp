@@ -13,6 +13,7 @@
 #include "seamnet/io/garmentcode.h"
 #include "seamnet/io/load.h"
 #include "seamnet/pattern/halves.h"
+#include "seamnet/reconstruct/stitch_writer.h"
 
 namespace seamnet::cli {
 
@@ -25,6 +26,8 @@ struct ConvertArgs {
   std::string size;
   bool strict = false;
   bool join_halves = false;
+  double cut = 0;
+  uint64_t seed = 1;
   bool quiet = false;
 };
 
@@ -43,6 +46,17 @@ void run_convert(const ConvertArgs& a) {
     pattern = std::move(j.pattern);
     joined = j.joined_count;
   }
+  int cuts = 0;
+  if (a.cut > 0) {
+    CutOptions co;
+    co.probability = a.cut;
+    co.seed = a.seed;
+    CutPattern c = cut_panels(pattern, seams_from_stitches(pattern, make_boundaries(pattern)), co);
+    cuts = c.cut_count;
+    Pattern stitched = apply_seams(c.pattern, c.seams).pattern;
+    stitched.warnings = pattern.warnings;
+    pattern = std::move(stitched);
+  }
   const std::string fmt = a.format.empty() ? file_extension(a.input) : a.format;
   GarmentCodeWriteOptions wo;
   if (fmt != "json") wo.units_in_meter = 100;
@@ -53,6 +67,7 @@ void run_convert(const ConvertArgs& a) {
               << (pattern.panels.size() == 1 ? "" : "s") << ", " << pattern.stitches.size() << " stitch"
               << (pattern.stitches.size() == 1 ? "" : "es");
     if (a.join_halves) std::cout << " (" << joined << " pair" << (joined == 1 ? "" : "s") << " of halves joined)";
+    if (a.cut > 0) std::cout << " (" << cuts << " panel" << (cuts == 1 ? "" : "s") << " cut)";
     std::cout << "\n";
   }
 }
@@ -71,6 +86,11 @@ void register_convert(CLI::App& app) {
   cmd->add_flag("--join-halves", args->join_halves,
                 "Join panels sewn along one straight edge each (GarmentCode's halves) into whole pieces, as "
                 "`dataset build --joined` does for training; stitches follow");
+  cmd->add_option("--cut", args->cut,
+                  "Cut torso, skirt and trouser panels apart along a vertical seam, each with this probability, "
+                  "as `dataset build --cuts` does for training; seams follow (after --join-halves)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--seed", args->seed, "With --cut: which panels, and where")->capture_default_str();
   cmd->add_flag("--strict", args->strict, "Reject self-intersecting boundaries instead of warning");
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success (warnings included)");
   cmd->callback([args]() { run_convert(*args); });

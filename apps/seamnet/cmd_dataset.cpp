@@ -32,6 +32,7 @@ struct BuildArgs {
   int augment_copies = 0;
   bool joined = false;
   double join_probability = 1.0;
+  double cut_probability = 0;
   raster::GarmentInputOptions options;
   bool quiet = false;
 };
@@ -73,6 +74,7 @@ void run_build(const BuildArgs& a) {
   o.augment_copies = a.augment_copies;
   o.joined_copies = a.joined;
   o.join_probability = a.join_probability;
+  o.cut_probability = a.cut_probability;
   const auto t0 = std::chrono::steady_clock::now();
   if (!a.quiet) {
     o.progress = [t0](size_t done, size_t total) {
@@ -89,6 +91,7 @@ void run_build(const BuildArgs& a) {
   if (a.quiet) return;
   std::cout << "patterns " << sum.patterns;
   if (sum.joined) std::cout << " (" << sum.joined << " joined copies)";
+  if (sum.cut) std::cout << " (" << sum.cut << " cut copies)";
   std::cout << ", panels " << sum.panels << ", pairs " << sum.pairs
             << ", GT seam pairs " << sum.seam_pairs << ", failed " << sum.failures.size();
   if (sum.skipped) std::cout << ", not in split " << sum.skipped;
@@ -144,6 +147,10 @@ void register_dataset(CLI::App& app) {
                   "whole pieces (the 2021 templates' and CAD's cut-on-fold pieces)");
   build->add_option("--join-probability", b->join_probability, "With --joined: chance that each eligible seam is joined")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  build->add_option("--cuts", b->cut_probability,
+                    "Also a copy of every training garment with torso, skirt and trouser panels cut apart along a "
+                    "vertical seam, each with this probability (side panels, princess lines)")
+      ->check(CLI::Range(0.0, 1.0));
   add_raster_options(build, b->options);
   build->add_flag("-q,--quiet", b->quiet, "No progress bar or summary");
   build->callback([b]() { run_build(*b); });

@@ -363,4 +363,169 @@ JoinedPattern join_halves(const Pattern& pattern, const JoinOptions& options) {
   return res;
 }
 
+// --- cut_panels --------------------------------------------------------------------------------------
+
+namespace {
+
+double wrap_position(double s, double length) {
+  double r = std::fmod(s, length);
+  if (r < 0) r += length;
+  return r >= length ? 0.0 : r;
+}
+
+// Where the positions of an input panel went: to `piece[0]` alone (not cut), or, cut, position s
+// to piece k at s − from[k] when it lies in [from[k], from[k] + len[k]) (wrapping).
+struct PieceMap {
+  bool cut = false;
+  int piece[2] = {-1, -1};
+  double from[2] = {0, 0}, len[2] = {0, 0};
+  double length = 0;  // of the input panel's loop
+  // (piece, position on it) of a position on the input panel.
+  std::pair<int, double> at(double s) const {
+    if (!cut) return {piece[0], wrap_position(s, length)};
+    for (int k = 0; k < 2; ++k) {
+      const double d = wrap_position(s - from[k], length);
+      if (d < len[k]) return {piece[k], d};
+    }
+    return {piece[0], 0.0};  // unreachable: the two pieces cover the loop
+  }
+  // Start on its piece of a stretch of length `len` whose middle lies at `mid` there: within the
+  // piece's outline part on a cut piece (never before its start), wrapped on a whole one.
+  double start_on_piece(double mid, double len) const {
+    return cut ? std::max(0.0, mid - 0.5 * len) : wrap_position(mid - 0.5 * len, length);
+  }
+  // Fractions (0, 1) of an interval at which it passes from one piece to the other.
+  void breaks(const BoundaryInterval& x, std::vector<double>* out) const {
+    if (!cut || x.length_cm <= 0) return;
+    for (double f : from) {
+      const double d = wrap_position(f - x.start_cm, length);
+      if (d > 1e-9 && d < x.length_cm - 1e-9) out->push_back(d / x.length_cm);
+    }
+  }
+};
+
+// u_b of the seam's correspondence at u_a (inverse: u_a at u_b), piecewise linear over its knots.
+double along_knots(const Seam& s, double x, bool inverse) {
+  const auto& k = s.knots;
+  auto in = [&](size_t i) { return inverse ? k[i].second : k[i].first; };
+  auto to = [&](size_t i) { return inverse ? k[i].first : k[i].second; };
+  for (size_t i = 1; i < k.size(); ++i)
+    if (x <= in(i) || i + 1 == k.size()) {
+      const double d = in(i) - in(i - 1);
+      return to(i - 1) + (d > 0 ? (x - in(i - 1)) / d : 0.0) * (to(i) - to(i - 1));
+    }
+  return x;
+}
+
+}  // namespace
+
+CutPattern cut_panels(const Pattern& pattern, const std::vector<Seam>& seams, const CutOptions& options) {
+  CutPattern out;
+  out.pattern = pattern;
+  out.pattern.panels.clear();
+  out.pattern.stitches.clear();
+  std::mt19937_64 rng(options.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<PieceMap> maps(pattern.panels.size());
+  std::vector<Seam> cuts;
+  using L = PanelLabel;
+  for (size_t w = 0; w < pattern.panels.size(); ++w) {
+    const Panel& panel = pattern.panels[w];
+    PieceMap& m = maps[w];
+    m.length = Boundary(panel).length();
+    // Both draws always, so that one panel's eligibility does not change the next one's cut.
+    const double coin = unit(rng), f = options.min_fraction + (options.max_fraction - options.min_fraction) * unit(rng);
+    auto keep_whole = [&]() {
+      m.cut = false;
+      m.piece[0] = static_cast<int>(out.pattern.panels.size());
+      out.pattern.panels.push_back(panel);
+    };
+    const int label = label_from_name(pattern, static_cast<int>(w));
+    const bool eligible = label == static_cast<int>(L::kFrontBodice) || label == static_cast<int>(L::kBackBodice) ||
+                          label == static_cast<int>(L::kFrontSkirt) || label == static_cast<int>(L::kBackSkirt) ||
+                          label == static_cast<int>(L::kLeftFrontPants) || label == static_cast<int>(L::kRightFrontPants) ||
+                          label == static_cast<int>(L::kLeftBackPants) || label == static_cast<int>(L::kRightBackPants);
+    const auto [lo, hi] = panel.bbox();
+    if (!eligible || coin >= options.probability || hi.x() - lo.x() < options.min_width_cm) {
+      keep_whole();
+      continue;
+    }
+    const std::vector<Crossing> x = axis_crossings(panel, lo.x() + f * (hi.x() - lo.x()));
+    if (x.size() != 2) {
+      keep_whole();
+      continue;
+    }
+    const Boundary b(panel);
+    const double s0 = b.position(x[0].edge, x[0].t), s1 = b.position(x[1].edge, x[1].t);
+    Pattern probe;
+    try {
+      probe.panels = {half_panel(panel, x[0], x[1], panel.name + "#1"), half_panel(panel, x[1], x[0], panel.name + "#2")};
+      for (const Panel& p : probe.panels) validate_panel(p);
+    } catch (const Error&) {
+      keep_whole();
+      continue;
+    }
+    if (label_from_name(probe, 0) != label || label_from_name(probe, 1) != label) {
+      keep_whole();
+      continue;
+    }
+    m.cut = true;
+    m.from[0] = s0;
+    m.len[0] = s1 - s0;
+    m.from[1] = s1;
+    m.len[1] = m.length - (s1 - s0);
+    Seam cut;
+    for (int k = 0; k < 2; ++k) {
+      m.piece[k] = static_cast<int>(out.pattern.panels.size());
+      const double total = Boundary(probe.panels[static_cast<size_t>(k)]).length();
+      (k == 0 ? cut.a : cut.b) = BoundaryInterval{m.len[k], total - m.len[k]};
+      out.pattern.panels.push_back(std::move(probe.panels[static_cast<size_t>(k)]));
+    }
+    cut.panel_a = m.piece[0];
+    cut.panel_b = m.piece[1];
+    cut.reversed = true;
+    cut.type = SeamType::kOneToOneSingle;
+    cuts.push_back(cut);
+    ++out.cut_count;
+  }
+
+  for (const Seam& s : seams) {
+    const PieceMap& ma = maps.at(static_cast<size_t>(s.panel_a));
+    const PieceMap& mb = maps.at(static_cast<size_t>(s.panel_b));
+    if (!ma.cut && !mb.cut) {
+      Seam t = s;
+      t.panel_a = ma.piece[0];
+      t.panel_b = mb.piece[0];
+      out.seams.push_back(t);
+      continue;
+    }
+    std::vector<double> us = {0.0, 1.0};
+    ma.breaks(s.a, &us);
+    std::vector<double> vs;
+    mb.breaks(s.b, &vs);
+    for (double v : vs) us.push_back(along_knots(s, s.reversed ? 1.0 - v : v, /*inverse=*/true));
+    std::sort(us.begin(), us.end());
+    for (size_t i = 0; i + 1 < us.size(); ++i) {
+      const double u0 = us[i], u1 = us[i + 1];
+      const double w0 = along_knots(s, u0, false), w1 = along_knots(s, u1, false);
+      const double la = (u1 - u0) * s.a.length_cm, lb = (w1 - w0) * s.b.length_cm;
+      if (la < 1e-6 && lb < 1e-6) continue;
+      const double a0 = s.a.start_cm + u0 * s.a.length_cm;
+      const double b0 = s.b.start_cm + (s.reversed ? 1.0 - w1 : w0) * s.b.length_cm;
+      // The piece each side lies on: by its middle.
+      const auto pa = ma.at(a0 + 0.5 * la), pb = mb.at(b0 + 0.5 * lb);
+      Seam t = s;
+      t.panel_a = pa.first;
+      t.panel_b = pb.first;
+      t.a = BoundaryInterval{ma.start_on_piece(pa.second, la), la};
+      t.b = BoundaryInterval{mb.start_on_piece(pb.second, lb), lb};
+      t.knots = {{0.0, 0.0}, {1.0, 1.0}};
+      t.stitches.clear();
+      out.seams.push_back(t);
+    }
+  }
+  out.seams.insert(out.seams.end(), cuts.begin(), cuts.end());
+  return out;
+}
+
 }  // namespace seamnet

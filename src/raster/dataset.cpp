@@ -645,17 +645,18 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
                                   const std::string& out_dir, const DatasetBuildOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   SEAMNET_CHECK(options.threads >= 1, "thread count must be at least 1");
+  SEAMNET_CHECK(options.cut_probability >= 0 && options.cut_probability <= 1, "cut probability must lie in [0, 1]");
   SEAMNET_CHECK(options.augment_copies >= 0, "augmented copy count must be ≥ 0");
   SEAMNET_CHECK(options.augment_copies == 0 || options.input.augment.any(),
                 "augmented copies requested but no augmentation is switched on");
   std::filesystem::create_directories(out_dir);
   DatasetBuildSummary sum;
 
-  constexpr int kJoined = -1;
+  constexpr int kJoined = -1, kCut = -2;
   struct Job {
     const CorpusEntry* entry;
     int file;
-    int copy;  // 0: the garment itself; k ≥ 1: augmented copy k; kJoined: halves joined
+    int copy;  // 0: the garment itself; k ≥ 1: augmented copy k; kJoined: halves joined; kCut: panels cut
   };
   std::vector<std::string> names;
   std::vector<Job> jobs;
@@ -666,6 +667,7 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
       if (train.count(e.id)) {
         for (int k = 0; k <= options.augment_copies; ++k) jobs.push_back({&e, 0, k});
         if (options.joined_copies) jobs.push_back({&e, 0, kJoined});
+        if (options.cut_probability > 0) jobs.push_back({&e, 0, kCut});
       } else if (val.count(e.id)) {
         jobs.push_back({&e, 1, 0});
       } else {
@@ -677,6 +679,7 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
     for (const CorpusEntry& e : entries) {
       for (int k = 0; k <= options.augment_copies; ++k) jobs.push_back({&e, 0, k});
       if (options.joined_copies) jobs.push_back({&e, 0, kJoined});
+      if (options.cut_probability > 0) jobs.push_back({&e, 0, kCut});
     }
   }
 
@@ -694,7 +697,7 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
   struct Result {
     std::string bytes, error;
     size_t panels = 0, pairs = 0, seam_pairs = 0;
-    bool joined = false;
+    bool joined = false, cut = false;
   };
   auto run = [&](const Job& job, Result& res) {
     try {
@@ -711,13 +714,26 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
         p = std::move(joined.pattern);
         id += "#joined";
         res.joined = true;
-      } else if (job.copy == 0) {
+      } else if (job.copy == 0 || job.copy == kCut) {
         o.augment = AugmentOptions{};
       } else {
         o.augment.seed = mix_seed(mix_seed(options.input.augment.seed, fnv1a(job.entry->id)), job.copy);
         id += "#aug" + std::to_string(job.copy);
       }
-      GarmentInput g = build_garment_input(p, o);
+      GarmentInput g;
+      if (job.copy == kCut) {
+        CutOptions co;
+        co.probability = options.cut_probability;
+        co.seed = mix_seed(mix_seed(options.input.augment.seed, fnv1a(job.entry->id)), 2);
+        const std::vector<Seam> seams = seams_from_stitches(p, make_boundaries(p), o.seams);
+        CutPattern cut = cut_panels(p, seams, co);
+        if (cut.cut_count == 0) return;  // nothing cut: no copy
+        g = build_garment_input(cut.pattern, cut.seams, o);
+        id += "#cut";
+        res.cut = true;
+      } else {
+        g = build_garment_input(p, o);
+      }
       CachedGarment c = encode_garment(g, id, job.entry->type);
       res.bytes = serialise_garment(c);
       res.panels = c.panels.size();
@@ -751,6 +767,7 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
       }
       if (r.bytes.empty()) continue;  // a joined copy with nothing to join
       if (r.joined) ++sum.joined;
+      if (r.cut) ++sum.cut;
       writers[jobs[i].file]->append(r.bytes);
       ++sum.patterns;
       sum.panels += r.panels;

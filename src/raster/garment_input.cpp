@@ -9,7 +9,8 @@
 
 namespace seamnet::raster {
 
-GarmentInput build_garment_input(const Pattern& pattern, const GarmentInputOptions& options) {
+namespace {
+GarmentInput build(const Pattern& pattern, const std::vector<Seam>* given, const GarmentInputOptions& options) {
   SEAMNET_CHECK(!pattern.panels.empty(), "pattern '" << pattern.source << "' has no panels");
   GarmentInput g;
   // --- Inputs: geometry only. ---
@@ -39,9 +40,13 @@ GarmentInput build_garment_input(const Pattern& pattern, const GarmentInputOptio
   t.labels.resize(n);
   for (int i = 0; i < n; ++i) t.labels[i] = label_from_name(pattern, i);
   t.connectivity.assign(static_cast<size_t>(n) * n, 0);
-  if (pattern.stitches.empty()) return g;
-  std::vector<Boundary> stored = make_boundaries(pattern);
-  std::vector<Seam> seams = seams_from_stitches(pattern, stored, options.seams);
+  std::vector<Seam> from_stitches;
+  if (given == nullptr) {
+    if (pattern.stitches.empty()) return g;
+    std::vector<Boundary> stored = make_boundaries(pattern);
+    from_stitches = seams_from_stitches(pattern, stored, options.seams);
+  }
+  const std::vector<Seam>& seams = given ? *given : from_stitches;
   std::map<std::pair<int, int>, std::vector<BoundaryInterval>> by_pair;
   for (const Seam& s : seams) {
     SEAMNET_CHECK(s.panel_a >= 0 && s.panel_a < n && s.panel_b >= 0 && s.panel_b < n, "seam with a bad panel index");
@@ -58,6 +63,16 @@ GarmentInput build_garment_input(const Pattern& pattern, const GarmentInputOptio
     t.seams.push_back({key.first, key.second, intervals});
   }
   return g;
+}
+}  // namespace
+
+GarmentInput build_garment_input(const Pattern& pattern, const GarmentInputOptions& options) {
+  return build(pattern, nullptr, options);
+}
+
+GarmentInput build_garment_input(const Pattern& pattern, const std::vector<Seam>& seams,
+                                 const GarmentInputOptions& options) {
+  return build(pattern, &seams, options);
 }
 
 std::vector<uint8_t> seam_image(const GarmentInput& input, const SeamTarget& target) {

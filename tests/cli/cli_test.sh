@@ -80,6 +80,10 @@ if has_command convert; then
   # The training augmentation, for a look: front halves joined into one piece, stitches kept.
   check convert-join-halves 0 "$BIN" convert "$DATA/raster/front_halves.json" -o "$TMP/joined.json" --join-halves
   expect_output convert-join-halves "2 panels, 2 stitches (1 pair of halves joined)"
+  check convert-cut 0 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/cut.json" --cut 1
+  expect_output convert-cut "5 panels, 9 stitches (2 panels cut)"
+  check convert-cut-range 105 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/cut2.json" --cut 2
+  expect_absent convert-cut-range "$TMP/cut2.json"
 fi
 if has_command raster; then
   check raster-good 0 "$BIN" raster "$DATA/gc/two_panels.json" -o "$TMP/raster" --res 32

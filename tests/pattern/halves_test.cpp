@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <cmath>
@@ -380,6 +381,91 @@ TEST(JoinHalves, JoinsEachPanelOnceAndTheSeedDecides) {
   }
   EXPECT_GT(joined, 5);
   EXPECT_LT(joined, 35);
+}
+
+// --- cut_panels ----------------------------------------------------------------------------------
+
+// A skirt front 50 × 60 (counter-clockwise: hem, right side, waist, left side) under a band 50 × 5;
+// the waist (edge 2, right to left) is sewn to the band's lower edge (edge 0, left to right).
+Pattern skirt_and_band() {
+  Pattern p;
+  p.panels = {rect("skirt_front", 0, 0, 50, 60), rect("wb_front", 0, 70, 50, 5)};
+  p.stitches = {{{0, 2}, {1, 0}, false}};
+  return p;
+}
+
+TEST(CutPanels, CutsASkirtInTwoAndDividesItsSeamAtTheCorrespondingPoint) {
+  const Pattern in = skirt_and_band();
+  const std::vector<Seam> seams = seams_from_stitches(in, make_boundaries(in));
+  ASSERT_EQ(seams.size(), 1u);
+  CutOptions o;
+  o.probability = 1;
+  o.min_fraction = o.max_fraction = 0.3;  // the cut at x = 15
+  const CutPattern c = cut_panels(in, seams, o);
+  ASSERT_EQ(c.cut_count, 1);
+  ASSERT_EQ(c.pattern.panels.size(), 3u);
+  EXPECT_EQ(c.pattern.panels[0].name, "skirt_front#1");
+  EXPECT_EQ(c.pattern.panels[1].name, "skirt_front#2");
+  EXPECT_EQ(c.pattern.panels[2].name, "wb_front");
+  EXPECT_TRUE(c.pattern.stitches.empty());
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(label_from_name(c.pattern, k), label_from_name(in, 0));
+  const std::vector<Boundary> b = make_boundaries(c.pattern);
+  // The waist seam in two pieces (35 + 15 cm), each sewn to the stretch of the band right above
+  // it; then the cut, 60 cm each side.
+  ASSERT_EQ(c.seams.size(), 3u);
+  double waist = 0;
+  for (size_t k = 0; k < 2; ++k) {
+    const Seam& s = c.seams[k];
+    EXPECT_LT(s.panel_a, 2);
+    EXPECT_EQ(s.panel_b, 2);
+    EXPECT_NEAR(s.a.length_cm, s.b.length_cm, 1e-9);
+    waist += s.a.length_cm;
+    const Boundary& ba = b[static_cast<size_t>(s.panel_a)];
+    const Boundary& bb = b[static_cast<size_t>(s.panel_b)];
+    for (double u : {0.0, 0.5, 1.0}) {
+      const Vec2 pa = ba.point_at(s.a.start_cm + u * s.a.length_cm);
+      const Vec2 pb = bb.point_at(s.partner_position(u, bb));
+      EXPECT_NEAR(pa.y(), 60.0, 1e-9);
+      EXPECT_NEAR(pa.x(), pb.x(), 1e-9) << "seam " << k << " at u = " << u;
+    }
+  }
+  EXPECT_NEAR(waist, 50.0, 1e-9);
+  std::vector<double> lengths = {c.seams[0].a.length_cm, c.seams[1].a.length_cm};
+  std::sort(lengths.begin(), lengths.end());
+  EXPECT_NEAR(lengths[0], 15.0, 1e-9);
+  EXPECT_NEAR(lengths[1], 35.0, 1e-9);
+  const Seam& cut = c.seams[2];
+  EXPECT_EQ(cut.panel_a, 0);
+  EXPECT_EQ(cut.panel_b, 1);
+  EXPECT_NEAR(cut.a.length_cm, 60.0, 1e-9);
+  EXPECT_NEAR(cut.b.length_cm, 60.0, 1e-9);
+  for (double u : {0.0, 0.25, 1.0}) {  // the two sides of the cut lie on each other
+    const Vec2 pa = b[0].point_at(cut.a.start_cm + u * cut.a.length_cm);
+    const Vec2 pb = b[1].point_at(cut.partner_position(u, b[1]));
+    EXPECT_LT((pa - pb).norm(), 1e-9);
+    EXPECT_NEAR(pa.x(), 15.0, 1e-9);
+  }
+  // The pieces together are the skirt.
+  EXPECT_NEAR(c.pattern.panels[0].signed_area() + c.pattern.panels[1].signed_area(), 3000.0, 1e-9);
+}
+
+TEST(CutPanels, LeavesSleevesNarrowPanelsAndUnluckyOnesWhole) {
+  const Pattern in = skirt_and_band();
+  const std::vector<Seam> seams = seams_from_stitches(in, make_boundaries(in));
+  CutOptions o;
+  o.probability = 0;
+  EXPECT_EQ(cut_panels(in, seams, o).cut_count, 0);
+  o.probability = 1;
+  o.min_width_cm = 60;
+  EXPECT_EQ(cut_panels(in, seams, o).cut_count, 0);
+  o.min_width_cm = 30;
+  Pattern sleeve = in;
+  sleeve.panels[0].name = "left_sleeve_f";
+  const CutPattern c = cut_panels(sleeve, seams, o);
+  EXPECT_EQ(c.cut_count, 0);
+  ASSERT_EQ(c.seams.size(), 1u);  // seams of panels left whole pass unchanged
+  EXPECT_EQ(c.seams[0].a.start_cm, seams[0].a.start_cm);
+  EXPECT_EQ(c.seams[0].b.length_cm, seams[0].b.length_cm);
 }
 
 }  // namespace

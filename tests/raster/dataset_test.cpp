@@ -245,6 +245,37 @@ TEST(DatasetBuild, JoinedCopiesForTrainingGarmentsWithHalves) {
   EXPECT_EQ(train.read(2).id, "tiny_a");  // nothing to join: no copy
 }
 
+TEST(DatasetBuild, CutCopiesCarryTheSeamsOverToThePieces) {
+  using testing_patterns::rect;
+  const std::string corpus = temp_dir("cut_corpus");
+  Pattern p;  // a skirt front 50 × 60 whose waist is sewn to a band
+  p.panels = {rect("skirt_front", 0, 0, 50, 60), rect("wb_front", 0, 70, 50, 5)};
+  p.stitches = {{{0, 2}, {1, 0}, false}};
+  write_garmentcode(p, corpus + "/skirt_specification.json");
+  write_bytes(corpus + "/index.csv", "id,upper,bottom,waistband\nskirt,null,PencilSkirt,StraightWB\n");
+  Split split;
+  split.train = {"skirt"};
+  DatasetBuildOptions o;
+  o.input.raster.res_px = 32;
+  o.input.raster.samples = 64;
+  o.cut_probability = 1;
+  const std::string dir = temp_dir("cut");
+  const DatasetBuildSummary s = build_dataset(read_corpus(corpus), &split, dir, o);
+  EXPECT_TRUE(s.failures.empty());
+  EXPECT_EQ(s.cut, 1u);
+  CacheReader train(dir + "/train.snc");
+  ASSERT_EQ(train.size(), 2u);
+  const CachedGarment cut = train.read(1);
+  EXPECT_EQ(cut.id, "skirt#cut");
+  ASSERT_EQ(cut.panel_count(), 3);
+  // Ordered pairs with a seam: each piece with the band and back (4), the pieces with each other (2).
+  EXPECT_EQ(cut.seams.size(), 6u);
+  EXPECT_EQ(cut.connectivity[0 * 3 + 1], 1);
+  EXPECT_EQ(cut.connectivity[0 * 3 + 2], 1);
+  EXPECT_EQ(cut.connectivity[1 * 3 + 2], 1);
+  EXPECT_EQ(cut.panels[0].label, train.read(0).panels[0].label);
+}
+
 TEST(DatasetSplit, StratifiedDeterministicAndRoundTrips) {
   std::vector<CorpusEntry> e;
   auto add = [&](const std::string& type, int n) {

@@ -114,4 +114,32 @@ struct JoinedPattern {
 /// loop direction and fields; the panels keep their order with the second one removed.
 JoinedPattern join_halves(const Pattern& pattern, const JoinOptions& options = {});
 
+// --- More pieces, for training: panels cut apart along a new seam --------------------------------
+
+/// Training augmentation (dataset build --cuts): pattern makers divide pieces where GarmentCode
+/// does not — side panels of a four-panel skirt, princess lines, a centre-back seam. cut_panels
+/// cuts chosen torso, skirt and trouser panels along a vertical line (panel frame) into two
+/// pieces sewn together along the cut, and carries the ground-truth seams over: a seam side the cut
+/// crosses is divided, its partner side at the corresponding point. Seams rather than GarmentCode
+/// stitches, since the partner edges are not divided.
+struct CutOptions {
+  double probability = 0.3;    ///< chance that each eligible panel is cut (seeded by `seed`)
+  double min_width_cm = 30.0;  ///< narrower panels stay whole
+  /// The cut runs at x = left + f · width, f uniform in [min_fraction, max_fraction].
+  double min_fraction = 0.25;
+  double max_fraction = 0.75;
+  uint64_t seed = 1;
+};
+
+struct CutPattern {
+  Pattern pattern;          ///< the pieces in place of the cut panels (named <name>#1, #2); no stitches
+  std::vector<Seam> seams;  ///< its ground truth: the input's seams on the pieces, then the cuts
+  int cut_count = 0;
+};
+
+/// Cuts eligible panels (known front/back bodice, skirt or trouser label, kept by both pieces;
+/// the line crossing the outline exactly twice) of `pattern`, whose ground-truth seams are `seams`
+/// (seams_from_stitches). Seams keep their order, divided ones in place; the new seams follow.
+CutPattern cut_panels(const Pattern& pattern, const std::vector<Seam>& seams, const CutOptions& options = {});
+
 }  // namespace seamnet

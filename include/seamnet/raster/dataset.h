@@ -172,6 +172,9 @@ struct DatasetBuildOptions {
   bool joined_copies = false;
   /// join_halves' probability per eligible seam (its seed comes from the garment id).
   double join_probability = 1.0;
+  /// Also a copy of every training garment with torso, skirt and trouser panels cut apart along a
+  /// new seam (cut_panels, pattern/halves.h; id "<id>#cut"), each with this probability; 0: none.
+  double cut_probability = 0;
   /// Called from the calling thread as garments finish: (done, total).
   std::function<void(size_t, size_t)> progress;
 };
@@ -179,6 +182,7 @@ struct DatasetBuildOptions {
 struct DatasetBuildSummary {
   size_t patterns = 0;     ///< garments written (augmented copies included)
   size_t joined = 0;       ///< of which joined copies (DatasetBuildOptions::joined_copies)
+  size_t cut = 0;          ///< of which cut copies (DatasetBuildOptions::cut_probability)
   size_t panels = 0;
   size_t pairs = 0;        ///< unordered panel pairs, N(N−1)/2 per garment
   size_t seam_pairs = 0;   ///< ordered pairs with a GT seam

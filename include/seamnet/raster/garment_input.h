@@ -66,6 +66,11 @@ struct GarmentInput {
 
 /// Builds inputs and (optionally) targets. Throws seamnet::Error on degenerate panels.
 GarmentInput build_garment_input(const Pattern& pattern, const GarmentInputOptions& options = {});
+/// The same with the ground-truth seams given (stored-loop intervals of `pattern`'s panels) instead
+/// of read from its stitches: for training copies whose pieces were cut apart (cut_panels,
+/// pattern/halves.h), which GarmentCode stitches of whole edges cannot describe.
+GarmentInput build_garment_input(const Pattern& pattern, const std::vector<Seam>& seams,
+                                 const GarmentInputOptions& options = {});
 
 /// Seam indicator image of one target: #R·R, 1 on A's boundary pixels sewn to B.
 std::vector<uint8_t> seam_image(const GarmentInput& input, const SeamTarget& target);
