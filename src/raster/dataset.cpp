@@ -660,14 +660,17 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
   };
   std::vector<std::string> names;
   std::vector<Job> jobs;
+  auto add_training = [&](const CorpusEntry& e) {  // the garment, then its copies
+    for (int k = 0; k <= options.augment_copies; ++k) jobs.push_back({&e, 0, k});
+    if (options.joined_copies) jobs.push_back({&e, 0, kJoined});
+    if (options.cut_probability > 0) jobs.push_back({&e, 0, kCut});
+  };
   if (split) {
     names = {"train", "val"};
     std::set<std::string> train(split->train.begin(), split->train.end()), val(split->val.begin(), split->val.end());
     for (const CorpusEntry& e : entries) {
       if (train.count(e.id)) {
-        for (int k = 0; k <= options.augment_copies; ++k) jobs.push_back({&e, 0, k});
-        if (options.joined_copies) jobs.push_back({&e, 0, kJoined});
-        if (options.cut_probability > 0) jobs.push_back({&e, 0, kCut});
+        add_training(e);
       } else if (val.count(e.id)) {
         jobs.push_back({&e, 1, 0});
       } else {
@@ -676,11 +679,7 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
     }
   } else {
     names = {"all"};
-    for (const CorpusEntry& e : entries) {
-      for (int k = 0; k <= options.augment_copies; ++k) jobs.push_back({&e, 0, k});
-      if (options.joined_copies) jobs.push_back({&e, 0, kJoined});
-      if (options.cut_probability > 0) jobs.push_back({&e, 0, kCut});
-    }
+    for (const CorpusEntry& e : entries) add_training(e);
   }
 
   CacheHeader header;
@@ -704,36 +703,37 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
       Pattern p = load_pattern(job.entry->path);
       GarmentInputOptions o = options.input;
       std::string id = job.entry->id;
-      if (job.copy == kJoined) {
+      std::vector<Seam> seams;  // ground truth given as seams (cut copies) instead of stitches
+      bool given = false;
+      const uint64_t garment_seed = mix_seed(options.input.augment.seed, fnv1a(job.entry->id));
+      if (job.copy > 0) {
+        o.augment.seed = mix_seed(garment_seed, job.copy);
+        id += "#aug" + std::to_string(job.copy);
+      } else {
         o.augment = AugmentOptions{};
+      }
+      if (job.copy == kJoined) {
         JoinOptions jo;
         jo.probability = options.join_probability;
-        jo.seed = mix_seed(options.input.augment.seed, fnv1a(job.entry->id));
+        jo.seed = garment_seed;
         JoinedPattern joined = join_halves(p, jo);
         if (joined.joined_count == 0) return;  // nothing to join: no copy
         p = std::move(joined.pattern);
         id += "#joined";
         res.joined = true;
-      } else if (job.copy == 0 || job.copy == kCut) {
-        o.augment = AugmentOptions{};
-      } else {
-        o.augment.seed = mix_seed(mix_seed(options.input.augment.seed, fnv1a(job.entry->id)), job.copy);
-        id += "#aug" + std::to_string(job.copy);
-      }
-      GarmentInput g;
-      if (job.copy == kCut) {
+      } else if (job.copy == kCut) {
         CutOptions co;
         co.probability = options.cut_probability;
-        co.seed = mix_seed(mix_seed(options.input.augment.seed, fnv1a(job.entry->id)), 2);
-        const std::vector<Seam> seams = seams_from_stitches(p, make_boundaries(p), o.seams);
-        CutPattern cut = cut_panels(p, seams, co);
+        co.seed = mix_seed(garment_seed, 2);
+        CutPattern cut = cut_panels(p, seams_from_stitches(p, make_boundaries(p), o.seams), co);
         if (cut.cut_count == 0) return;  // nothing cut: no copy
-        g = build_garment_input(cut.pattern, cut.seams, o);
+        p = std::move(cut.pattern);
+        seams = std::move(cut.seams);
+        given = true;
         id += "#cut";
         res.cut = true;
-      } else {
-        g = build_garment_input(p, o);
       }
+      const GarmentInput g = given ? build_garment_input(p, seams, o) : build_garment_input(p, o);
       CachedGarment c = encode_garment(g, id, job.entry->type);
       res.bytes = serialise_garment(c);
       res.panels = c.panels.size();
@@ -765,7 +765,7 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
         sum.failures.push_back(r.error);
         continue;
       }
-      if (r.bytes.empty()) continue;  // a joined copy with nothing to join
+      if (r.bytes.empty()) continue;  // a joined or cut copy with nothing to join or cut
       if (r.joined) ++sum.joined;
       if (r.cut) ++sum.cut;
       writers[jobs[i].file]->append(r.bytes);
