@@ -1,6 +1,7 @@
 // The stage-2 trainer on the two-garment test cache: candidate pairs and targets, both phases,
 // the best model with metadata, resume, and the evaluator's observations.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -23,7 +24,8 @@ namespace fs = std::filesystem;
 
 std::string cache_dir() {
   static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "seamnet_seamtrain_cache";
+    // One per test process (ctest runs the cases in parallel processes).
+    const std::string d = ::testing::TempDir() + "seamnet_seamtrain_cache_" + std::to_string(::getpid());
     fs::remove_all(d);
     raster::Split split;
     split.train = {"tiny_a"};

@@ -1,6 +1,7 @@
 // The stage-1 trainer on a two-garment cache built from the test corpus: epochs, CSV log, best
 // model with metadata, resume continuing the same run, mismatched resume rejected.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <set>
 
@@ -32,7 +33,9 @@ std::string temp_dir(const std::string& name) {
 // train.snc = tiny_a, val.snc = tiny_b, at R = 32.
 std::string tiny_cache() {
   static const std::string dir = [] {
-    const std::string d = temp_dir("cache");
+    // One per test process: ctest runs the cases of this file in parallel processes, and a shared
+    // folder would be removed under another case's feet (a flaky CI failure, session 18).
+    const std::string d = temp_dir("cache_" + std::to_string(::getpid()));
     raster::Split split;
     split.train = {"tiny_a"};
     split.val = {"tiny_b"};
