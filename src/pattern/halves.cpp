@@ -404,19 +404,6 @@ struct PieceMap {
   }
 };
 
-// u_b of the seam's correspondence at u_a (inverse: u_a at u_b), piecewise linear over its knots.
-double along_knots(const Seam& s, double x, bool inverse) {
-  const auto& k = s.knots;
-  auto in = [&](size_t i) { return inverse ? k[i].second : k[i].first; };
-  auto to = [&](size_t i) { return inverse ? k[i].first : k[i].second; };
-  for (size_t i = 1; i < k.size(); ++i)
-    if (x <= in(i) || i + 1 == k.size()) {
-      const double d = in(i) - in(i - 1);
-      return to(i - 1) + (d > 0 ? (x - in(i - 1)) / d : 0.0) * (to(i) - to(i - 1));
-    }
-  return x;
-}
-
 }  // namespace
 
 CutPattern cut_panels(const Pattern& pattern, const std::vector<Seam>& seams, const CutOptions& options) {
@@ -503,11 +490,11 @@ CutPattern cut_panels(const Pattern& pattern, const std::vector<Seam>& seams, co
     ma.breaks(s.a, &us);
     std::vector<double> vs;
     mb.breaks(s.b, &vs);
-    for (double v : vs) us.push_back(along_knots(s, s.reversed ? 1.0 - v : v, /*inverse=*/true));
+    for (double v : vs) us.push_back(s.along_knots(s.reversed ? 1.0 - v : v, /*inverse=*/true));
     std::sort(us.begin(), us.end());
     for (size_t i = 0; i + 1 < us.size(); ++i) {
       const double u0 = us[i], u1 = us[i + 1];
-      const double w0 = along_knots(s, u0, false), w1 = along_knots(s, u1, false);
+      const double w0 = s.along_knots(u0), w1 = s.along_knots(u1);
       const double la = (u1 - u0) * s.a.length_cm, lb = (w1 - w0) * s.b.length_cm;
       if (la < 1e-6 && lb < 1e-6) continue;
       const double a0 = s.a.start_cm + u0 * s.a.length_cm;

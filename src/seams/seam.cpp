@@ -96,17 +96,20 @@ const char* seam_type_name(SeamType type) {
   return "?";
 }
 
-double Seam::partner_position(double u, const Boundary& boundary_b) const {
+double Seam::along_knots(double u, bool inverse) const {
   u = std::clamp(u, 0.0, 1.0);
-  double ub = knots.back().second;
-  for (size_t i = 1; i < knots.size(); ++i) {
-    if (u <= knots[i].first || i + 1 == knots.size()) {
-      double du = knots[i].first - knots[i - 1].first;
-      double f = du > 0 ? (u - knots[i - 1].first) / du : 0.0;
-      ub = knots[i - 1].second + f * (knots[i].second - knots[i - 1].second);
-      break;
+  auto in = [&](size_t i) { return inverse ? knots[i].second : knots[i].first; };
+  auto to = [&](size_t i) { return inverse ? knots[i].first : knots[i].second; };
+  for (size_t i = 1; i < knots.size(); ++i)
+    if (u <= in(i) || i + 1 == knots.size()) {
+      const double d = in(i) - in(i - 1);
+      return to(i - 1) + (d > 0 ? (u - in(i - 1)) / d : 0.0) * (to(i) - to(i - 1));
     }
-  }
+  return to(knots.size() - 1);
+}
+
+double Seam::partner_position(double u, const Boundary& boundary_b) const {
+  const double ub = along_knots(u);
   double along = reversed ? (1.0 - ub) * b.length_cm : ub * b.length_cm;
   return boundary_b.wrap(b.start_cm + along);
 }

@@ -42,6 +42,9 @@ struct Seam {
 
   /// Position on B (stored-loop arc length) that corresponds to fraction u ∈ [0, 1] of A's interval.
   double partner_position(double u, const Boundary& boundary_b) const;
+  /// The correspondence over the knots: u_b at u_a = u (clamped to [0, 1]), and with `inverse`
+  /// u_a at u_b = u.
+  double along_knots(double u, bool inverse = false) const;
   /// Length ratio (longer side / shorter side), ≥ 1: the gathering.
   double gathering() const;
 };
