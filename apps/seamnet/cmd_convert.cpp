@@ -28,6 +28,7 @@ struct ConvertArgs {
   bool join_halves = false;
   double cut = 0;
   uint64_t seed = 1;
+  int64_t anonymise = -1;
   bool quiet = false;
 };
 
@@ -57,6 +58,9 @@ void run_convert(const ConvertArgs& a) {
     stitched.warnings = pattern.warnings;
     pattern = std::move(stitched);
   }
+  if (a.anonymise >= 0)
+    pattern = anonymised(pattern, anonymise_seed_for_file(static_cast<uint64_t>(a.anonymise),
+                                                          std::filesystem::path(a.input).filename().string()));
   const std::string fmt = a.format.empty() ? file_extension(a.input) : a.format;
   GarmentCodeWriteOptions wo;
   if (fmt != "json") wo.units_in_meter = 100;
@@ -91,6 +95,10 @@ void register_convert(CLI::App& app) {
                   "as `dataset build --cuts` does for training; seams follow (after --join-halves)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--seed", args->seed, "With --cut: which panels, and where")->capture_default_str();
+  cmd->add_option("--anonymise", args->anonymise,
+                  "Write the pattern as `eval stitches --anonymise SEED` scores this file: panels shuffled, named "
+                  "panel_0, panel_1, …, labels and placement removed (stitches kept)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--strict", args->strict, "Reject self-intersecting boundaries instead of warning");
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success (warnings included)");
   cmd->callback([args]() { run_convert(*args); });

@@ -111,6 +111,9 @@ void register_train_seam(CLI::App& train) {
       ->capture_default_str();
   t->add_option("--oversample-cap", o->oversample_cap, "--oversample-rare: no garment weighs more than this")
       ->capture_default_str();
+  t->add_option("--copy-weight", o->copy_weight,
+                "weight of drawing a made copy (dataset build --joined / --cuts) relative to a garment as drawn")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   t->add_flag("--keep-epochs", o->keep_epochs, "also write each fine-tuning epoch's weights to <out stem>.epoch<N>.pt");
   t->add_option("--init", o->init_model, "start from this seam model's weights (fresh optimiser and schedule)")
       ->check(CLI::ExistingFile);

@@ -46,6 +46,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-uncross", f.no_uncross,
                "keep a pair's two seams as reconstructed even where their junctions agree better with the partners' "
                "sides exchanged (ablation)");
+  cmd.add_flag("--no-raise-tubes", f.no_raise_tubes,
+               "leave a tube of two equal copies (a cuff's halves) with stage 1's share of the copy's belief instead of "
+               "the probability that the copy has any tube partner (ablation)");
   cmd.add_flag("--no-tubes", f.no_tubes,
                "GarmentCode JSON: let a copy's claim beat an oppositely drawn twin's as any same-direction claim does, "
                "instead of joining a tube's front and back halves (ablation)");
@@ -112,6 +115,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.junction_directions = !f.no_junction_directions;
   po.drop_disagreeing_cm = f.drop_disagreeing_cm;
   po.uncross_seams = !f.no_uncross;
+  po.raise_tube_pairs = !f.no_raise_tubes;
   if (f.no_rescale) po.rescale_factors.clear();
   po.unsewn_halves_whole = !f.no_unsewn_whole;
 }

@@ -62,8 +62,8 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
         std::vector<int> labels;
         for (int k = 0; k < static_cast<int>(truth.panels.size()); ++k) labels.push_back(label_from_name(truth, k));
         if (options.anonymise_seed >= 0) {
-          uint64_t h = static_cast<uint64_t>(options.anonymise_seed) * 0x9E3779B97F4A7C15ull;
-          for (unsigned char ch : std::filesystem::path(files[i]).filename().string()) h = (h ^ ch) * 0x100000001B3ull;
+          const uint64_t h = anonymise_seed_for_file(static_cast<uint64_t>(options.anonymise_seed),
+                                                     std::filesystem::path(files[i]).filename().string());
           std::vector<int> order;
           truth = anonymised(truth, h, &order);
           std::vector<int> shuffled;

@@ -125,6 +125,12 @@ Pattern anonymised(const Pattern& pattern, uint64_t seed, std::vector<int>* orig
   return out;
 }
 
+uint64_t anonymise_seed_for_file(uint64_t run_seed, const std::string& filename) {
+  uint64_t h = run_seed * 0x9E3779B97F4A7C15ull;
+  for (unsigned char ch : filename) h = (h ^ ch) * 0x100000001B3ull;
+  return h;
+}
+
 int Panel::split_edge(int k, double t) {
   SEAMNET_CHECK(k >= 0 && k < static_cast<int>(edges.size()), "split_edge: edge " << k << " out of range");
   SEAMNET_CHECK(t > 0 && t < 1, "split_edge: parameter " << t << " not inside (0, 1)");

@@ -829,7 +829,7 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
 
 int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
                            const std::vector<std::vector<double>>& connectivity, int max_members, double link_probability,
-                           const std::vector<bool>& clockwise) {
+                           const std::vector<bool>& clockwise, bool raise_tubes) {
   const int n = static_cast<int>(group.size());
   std::map<int, std::vector<int>> members;
   for (int i = 0; i < n; ++i) members[group[static_cast<size_t>(i)]].push_back(i);
@@ -959,11 +959,82 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
         for (size_t m = 0; m < in_group.size(); ++m) {
           const PairEvidence& e = evidence[in_group[m]];
           if (link[m]) {
-            tubes.insert({e.panel_a, e.panel_b});
+            tubes.insert({std::min(e.panel_a, e.panel_b), std::max(e.panel_a, e.panel_b)});
           } else if (has_link[e.panel_a] || has_link[e.panel_b]) {
             removed[in_group[m]] = true;
             ++count;
           }
+        }
+      }
+    }
+    // Stage 1 spreads a copy's one tube partner over all its copies. A tube whose two copies each
+    // have one clearly strongest partner outside the group (by 0.05), these two partners linked
+    // as above, and neither copy in another such tube, takes the probability that its copy has
+    // any partner among its copies, 1 − Π(1 − p).
+    if (raise_tubes) {
+      std::vector<int> best(static_cast<size_t>(n), -1);
+      std::vector<double> top(static_cast<size_t>(n), 0.0), second(static_cast<size_t>(n), 0.0);
+      for (size_t k = 0; k < evidence.size(); ++k) {
+        const PairEvidence& e = evidence[k];
+        if (removed[k] || e.panel_a == e.panel_b) continue;
+        if (group[static_cast<size_t>(e.panel_a)] == group[static_cast<size_t>(e.panel_b)]) continue;
+        for (auto [c, q] : {std::make_pair(e.panel_a, e.panel_b), std::make_pair(e.panel_b, e.panel_a)}) {
+          const size_t ci = static_cast<size_t>(c);
+          if (e.pair_probability > top[ci]) {
+            second[ci] = top[ci];
+            top[ci] = e.pair_probability;
+            best[ci] = q;
+          } else {
+            second[ci] = std::max(second[ci], e.pair_probability);
+          }
+        }
+      }
+      auto clear_best = [&](int c) {
+        const size_t ci = static_cast<size_t>(c);
+        return best[ci] >= 0 && top[ci] - second[ci] >= 0.05 ? best[ci] : -1;
+      };
+      std::vector<size_t> raise;
+      std::map<int, int> times;
+      for (size_t k = 0; k < evidence.size(); ++k) {
+        const PairEvidence& e = evidence[k];
+        if (removed[k] || e.panel_a == e.panel_b || group[static_cast<size_t>(e.panel_a)] != group[static_cast<size_t>(e.panel_b)])
+          continue;
+        if (!tubes.count({std::min(e.panel_a, e.panel_b), std::max(e.panel_a, e.panel_b)})) continue;
+        // GarmentCode draws a tube's back half mirrored: its two halves' loops run opposite ways.
+        if (clockwise.size() == static_cast<size_t>(n) &&
+            clockwise[static_cast<size_t>(e.panel_a)] == clockwise[static_cast<size_t>(e.panel_b)])
+          continue;
+        const int q = clear_best(e.panel_a), r = clear_best(e.panel_b);
+        if (q < 0 || r < 0) continue;
+        if (q != r && connectivity[static_cast<size_t>(q)][static_cast<size_t>(r)] < link_probability &&
+            !tubes.count({std::min(q, r), std::max(q, r)}))
+          continue;
+        raise.push_back(k);
+        ++times[e.panel_a];
+        ++times[e.panel_b];
+      }
+      std::set<int> decided;
+      for (size_t k : raise) {
+        PairEvidence& e = evidence[k];
+        if (times[e.panel_a] != 1 || times[e.panel_b] != 1) continue;
+        double none = 1.0;
+        for (int c : members[group[static_cast<size_t>(e.panel_a)]])
+          if (c != e.panel_a) none *= 1.0 - connectivity[static_cast<size_t>(e.panel_a)][static_cast<size_t>(c)];
+        e.pair_probability = std::max(e.pair_probability, 1.0 - none);
+        decided.insert(e.panel_a);
+        decided.insert(e.panel_b);
+      }
+      // The decided copies' other in-group pairs read the same maps: they would take the tube's
+      // samples from it.
+      std::set<size_t> raised(raise.begin(), raise.end());
+      for (size_t k = 0; k < evidence.size(); ++k) {
+        const PairEvidence& e = evidence[k];
+        if (removed[k] || raised.count(k) || e.panel_a == e.panel_b ||
+            group[static_cast<size_t>(e.panel_a)] != group[static_cast<size_t>(e.panel_b)])
+          continue;
+        if (decided.count(e.panel_a) || decided.count(e.panel_b)) {
+          removed[k] = true;
+          ++count;
         }
       }
     }
@@ -1698,7 +1769,7 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     for (const Boundary& b : boundaries) clockwise.push_back(b.is_clockwise());
   if (options_.group_candidates)
     assign_interchangeable(evidence, interchangeable, options_.reconstruct.threshold, out.connectivity, max_copies,
-                           options_.group_link_probability, clockwise);
+                           options_.group_link_probability, clockwise, options_.raise_tube_pairs);
   // The outline's own junctions: stage 2's canonical boundaries unless they were resampled.
   std::vector<raster::CanonicalBoundary> canon;
   if (seam_input_.canon.resample_spacing_cm > 0) {

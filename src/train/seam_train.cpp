@@ -50,6 +50,14 @@ std::vector<double> rare_seam_weights(const std::vector<raster::CachedGarment>& 
   return w;
 }
 
+std::vector<double> copy_weights(const std::vector<raster::CachedGarment>& garments, double copy_weight) {
+  SEAMNET_CHECK(copy_weight > 0, "copy weight " << copy_weight << ": must be positive");
+  std::vector<double> w(garments.size(), 1.0);
+  for (size_t k = 0; k < garments.size(); ++k)
+    if (garments[k].id.find('#') != std::string::npos) w[k] = copy_weight;
+  return w;
+}
+
 namespace {
 
 bool bit(const std::vector<uint8_t>& bits, size_t i) { return (bits[i >> 3] >> (i & 7)) & 1; }
@@ -347,7 +355,20 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
               "val_overlap", "val_empty_rate", "seconds"},
              o.resume && st.epoch > 0);
 
-  const std::vector<double> draw_weights = rare_seam_weights(train, o.oversample_rare, o.oversample_cap);
+  std::vector<double> draw_weights = rare_seam_weights(train, o.oversample_rare, o.oversample_cap);
+  const bool weighted = o.oversample_rare > 0 || o.copy_weight != 1;
+  if (o.copy_weight != 1) {
+    const std::vector<double> cw = copy_weights(train, o.copy_weight);
+    double copies = 0, all = 0;
+    for (size_t k = 0; k < cw.size(); ++k) {
+      draw_weights[k] *= cw[k];
+      all += draw_weights[k];
+      if (cw[k] != 1) copies += draw_weights[k];
+    }
+    if (o.progress)
+      std::cerr << "made copies weighted " << o.copy_weight << ": " << std::fixed << std::setprecision(1)
+                << 100 * copies / all << " % of the draw\n";
+  }
   if (o.oversample_rare > 0 && o.progress) {
     const double top = *std::max_element(draw_weights.begin(), draw_weights.end());
     const double mean = std::accumulate(draw_weights.begin(), draw_weights.end(), 0.0) / static_cast<double>(draw_weights.size());
@@ -365,7 +386,7 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
     const int64_t phase_epoch = pretrain ? epoch - 1 : epoch - 1 - o.pretrain_epochs;
     const int64_t phase_total = (pretrain ? o.pretrain_epochs : o.epochs) * steps_per_epoch;
     const auto e0 = std::chrono::steady_clock::now();
-    EpochDraw draw = o.oversample_rare > 0 ? draw_epoch_weighted(o.seed, epoch, draw_weights, epoch_garments)
+    EpochDraw draw = weighted ? draw_epoch_weighted(o.seed, epoch, draw_weights, epoch_garments)
                                            : draw_epoch(o.seed, epoch, train.size(), epoch_garments);
     net->train();
     auto loss_of = [&](int64_t begin, int64_t end) {
@@ -421,6 +442,7 @@ SeamTrainResult train_seam(const SeamTrainOptions& o) {
                              {"false_pair_ratio", o.sampling.false_pair_ratio},
                              {"oversample_rare", o.oversample_rare},
                              {"oversample_cap", o.oversample_cap},
+                             {"copy_weight", o.copy_weight},
                              {"false_self_pairs", o.sampling.false_self_pairs},
                              {"init", init_meta},
                              {"stage1_model", o.stage1_model},

@@ -84,6 +84,15 @@ if has_command convert; then
   expect_output convert-cut "5 panels, 9 stitches (2 panels cut)"
   check convert-cut-range 105 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/cut2.json" --cut 2
   expect_absent convert-cut-range "$TMP/cut2.json"
+  # The pattern as `eval stitches --anonymise 3` scores it: shuffled, renamed, stitches kept.
+  check convert-anonymise 0 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/anon.json" --anonymise 3
+  check convert-anonymise-info 0 "$BIN" info "$TMP/anon.json"
+  expect_output convert-anonymise-info "panel_0"
+  check convert-anonymise-again 0 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/anon2.json" --anonymise 3
+  cmp -s "$TMP/anon.json" "$TMP/anon2.json" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL convert-anonymise-again: the same seed wrote another order"; }
+  check convert-anonymise-bad 105 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/anon3.json" --anonymise -2
+  expect_absent convert-anonymise-bad "$TMP/anon3.json"
 fi
 if has_command raster; then
   check raster-good 0 "$BIN" raster "$DATA/gc/two_panels.json" -o "$TMP/raster" --res 32
@@ -206,6 +215,9 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   check predict-no-junction-directions 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_njd.json" \
     --no-junction-directions -j 1
   check predict-no-uncross 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nu.json" --no-uncross -j 1
+  check predict-no-raise-tubes 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nrt.json" --no-raise-tubes -j 1
+  cmp -s "$TMP/pred.json" "$TMP/pred_nrt.json" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL predict-no-raise-tubes: output differs without identical panels"; }
   check predict-rescale-list 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_rs.json" --rescale 1.5,0.7 -j 1
   check predict-rescale-bad 105 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_rsb.json" --rescale 1.3,0 -j 1
   expect_absent predict-rescale-bad "$TMP/pred_rsb.json"

@@ -65,5 +65,16 @@ TEST(Anonymised, ShufflesRenamesAndDropsWhatRealPatternsLack) {
   EXPECT_NE(other, original);
 }
 
+TEST(Anonymised, EachFileItsOwnSeedTheSameEveryRun) {
+  // FNV-1a over the name from the run seed times the golden ratio: these values are what every
+  // earlier `eval stitches --anonymise 1` scored, so they must not change.
+  EXPECT_EQ(anonymise_seed_for_file(1, "a.json"), anonymise_seed_for_file(1, "a.json"));
+  EXPECT_NE(anonymise_seed_for_file(1, "a.json"), anonymise_seed_for_file(1, "b.json"));
+  EXPECT_NE(anonymise_seed_for_file(1, "a.json"), anonymise_seed_for_file(2, "a.json"));
+  uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (unsigned char ch : std::string("rand_X.json")) h = (h ^ ch) * 0x100000001B3ull;
+  EXPECT_EQ(anonymise_seed_for_file(1, "rand_X.json"), h);
+}
+
 }  // namespace
 }  // namespace seamnet

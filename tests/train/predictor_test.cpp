@@ -552,6 +552,50 @@ TEST(AssignInterchangeable, CopiesFormTubesWhereTheirPartnersAreLinked) {
   EXPECT_EQ(loose.size(), 4u + 6u);
 }
 
+TEST(AssignInterchangeable, TubesOfOppositelyDrawnCopiesTakeTheCopysWholeBelief) {
+  // As above, with stage 1 spreading each cuff's one tube partner over its three copies (p 0.5
+  // each). Raised, each kept tube takes 1 − 0.5³; the decided cuffs' other in-group pairs go.
+  const std::vector<int> group = {0, 1, 2, 3, 4, 4, 4, 4};
+  std::vector<std::vector<double>> conn(8, std::vector<double>(8, 0.1));
+  conn[0][1] = conn[1][0] = conn[2][3] = conn[3][2] = 0.9;
+  for (int c = 4; c < 8; ++c)
+    for (int d = 4; d < 8; ++d)
+      if (c != d) conn[c][d] = 0.5;
+  // Halves and cuffs alternate clockwise / counter-clockwise: each tube joins a cuff of each way.
+  const std::vector<bool> clockwise = {true, false, true, false, true, false, true, false};
+  auto probability_of = [](const std::vector<PairEvidence>& ev, int a, int b) {
+    for (const auto& e : ev)
+      if (e.panel_a == a && e.panel_b == b) return e.pair_probability;
+    return -1.0;
+  };
+  auto ev = cuff_claims(4, 4, true);
+  assign_interchangeable(ev, group, 0.2, conn, 0, 0.7, clockwise, true);
+  ASSERT_EQ(ev.size(), 6u);
+  EXPECT_NEAR(probability_of(ev, 4, 5), 0.875, 1e-9);
+  EXPECT_NEAR(probability_of(ev, 6, 7), 0.875, 1e-9);
+  EXPECT_NEAR(probability_of(ev, 0, 4), 0.9, 1e-9);  // other pairs unchanged
+  // Not raised: without the option; where the tube's copies are drawn the same way; where a
+  // cuff's strongest partner is not clear.
+  auto plain = cuff_claims(4, 4, true);
+  assign_interchangeable(plain, group, 0.2, conn, 0, 0.7, clockwise, false);
+  EXPECT_NEAR(probability_of(plain, 4, 5), 0.6, 1e-9);
+  auto same_way = cuff_claims(4, 4, true);
+  assign_interchangeable(same_way, group, 0.2, conn, 0, 0.7, std::vector<bool>(8, true), true);
+  for (const auto& e : same_way)
+    if (e.panel_a >= 4 && e.panel_b >= 4) EXPECT_NEAR(e.pair_probability, 0.6, 1e-9);
+  auto unclear = cuff_claims(4, 4, true);  // cuff 4 also read as sewn to a ninth piece, nearly as likely
+  unclear.push_back({4, 8, reading({0, 0, 0, 0, 0, 0, 0, 0, 0, 0.5f}), reading({0, 0, 0, 0, 0, 0, 0, 0, 0, 0.5f}), 0.88});
+  std::vector<int> group9 = group;
+  group9.push_back(5);
+  std::vector<std::vector<double>> conn9(9, std::vector<double>(9, 0.1));
+  for (int c = 0; c < 8; ++c)
+    for (int d = 0; d < 8; ++d) conn9[c][d] = conn[c][d];
+  std::vector<bool> clockwise9 = clockwise;
+  clockwise9.push_back(true);
+  assign_interchangeable(unclear, group9, 0.2, conn9, 0, 0.7, clockwise9, true);
+  EXPECT_NEAR(probability_of(unclear, 4, 5), 0.6, 1e-9);
+}
+
 // `k` identical 10 × 30 rectangles (loop of 80 cm from the bottom-left corner, counter-clockwise:
 // bottom [0, 10), right [10, 40), top [40, 50), left [50, 80)), sampled every cm; every in-group
 // pair reads 0.4 on both long sides of both panels. Panel k is another piece sewn to panel 0.

@@ -119,6 +119,9 @@ bool from_cad_or_svg(const Pattern& pattern);
 /// per panel of the result, its index in `pattern`. The same seed gives the same order on every
 /// platform (Fisher–Yates over std::mt19937_64).
 Pattern anonymised(const Pattern& pattern, uint64_t seed, std::vector<int>* original = nullptr);
+/// The seed `eval stitches --anonymise run_seed` shuffles the file named `filename` (its name
+/// without folders) with: each file its own order, the same on every run.
+uint64_t anonymise_seed_for_file(uint64_t run_seed, const std::string& filename);
 
 /// Throws seamnet::Error when the panel is not one closed loop or has degenerate geometry.
 void validate_panel(const Panel& panel);

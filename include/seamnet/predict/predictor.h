@@ -243,6 +243,13 @@ struct PredictorOptions {
   /// TwinOptions::by_loop_direction. gcd val, anonymised, on top of it: point F1 0.7956 → 0.8159,
   /// up to interchangeable panels 0.8769 → 0.9040.
   bool copies_by_loop_direction = true;
+  /// A pair of copies kept as a tube takes the probability that the copy is sewn to any of its
+  /// copies, 1 − Π(1 − p), instead of stage 1's share of it (four equal cuffs: 0.54 per pair, the
+  /// seam under the confidence cut); see assign_interchangeable's `raise_tubes` for when. gcd val,
+  /// anonymised: point F1 up to interchangeable panels 0.9352 → 0.9384 (gc-mean 0.9432 → 0.9439),
+  /// no garment lower; strict 0.8392 → 0.8395 (gc-mean 0.8175 → 0.8162: tubes of copies the file
+  /// names the other way round).
+  bool raise_tube_pairs = true;
   /// Stage 1's front and back probabilities of a bodice or trouser piece are merged into the label
   /// its loop direction names (GarmentCode: fronts counter-clockwise, backs clockwise; in the gcd
   /// corpus without exception for torsos and trouser pieces); GarmentCode JSON input only. gcd val,
@@ -457,10 +464,16 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
 /// is not in the outlines; with `clockwise` (per panel, its stored loop's direction; empty: not
 /// used) the copies whose loop runs as the partner's are tried first — GarmentCode draws a sleeve's
 /// back half and its cuff mirrored, clockwise, and sews a cuff to the half drawn the same way.
+/// `raise_tubes`: stage 1 spreads a copy's one tube partner over all its copies; a kept tube whose
+/// two copies are drawn opposite ways (when `clockwise` is given), each with one clearly strongest
+/// partner outside the group (by 0.05) — these two linked as above — and neither in another such
+/// tube, takes pair probability 1 − Π over the copy's copies c of (1 − connectivity), and the two
+/// copies' other in-group pairs (the same maps, which would take the tube's samples) are removed.
 /// Returns the number of pairs removed.
 int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
                            const std::vector<std::vector<double>>& connectivity = {}, int max_members = 0,
-                           double link_probability = 0.5, const std::vector<bool>& clockwise = {});
+                           double link_probability = 0.5, const std::vector<bool>& clockwise = {},
+                           bool raise_tubes = false);
 
 /// Per panel, the stored-loop positions of the canonical boundary's junctions (raster/canonical.h:
 /// the vertices an edge was merely split at are merged away, as a real CAD export has none) where

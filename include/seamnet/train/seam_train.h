@@ -107,6 +107,9 @@ struct SeamTrainOptions {
   /// 0: uniformly.
   double oversample_rare = 0;
   double oversample_cap = 4;  ///< no garment weighs more than this
+  /// Weight of drawing a made copy of a garment (`dataset build --joined` / `--cuts`: an id with
+  /// "#") relative to a garment as drawn, multiplying the rare-seam weight; 1: no difference.
+  double copy_weight = 1;
   double max_minutes = 0;
   /// Also write every fine-tuning epoch's weights to <out stem>.epoch<N>.pt (same metadata as the
   /// best file), so that epochs can be compared end to end, where the validation score above is
@@ -121,6 +124,10 @@ struct SeamTrainOptions {
 /// (a pair seen once would otherwise outweigh everything). power 0: all 1.
 std::vector<double> rare_seam_weights(const std::vector<raster::CachedGarment>& garments, double power,
                                       double cap = 4);
+
+/// Per garment, `copy_weight` for made copies (an id containing '#': `<id>#joined`, `<id>#cut`)
+/// and 1 for garments as drawn.
+std::vector<double> copy_weights(const std::vector<raster::CachedGarment>& garments, double copy_weight);
 
 struct SeamTrainResult {
   int epochs_done = 0, best_epoch = 0;
