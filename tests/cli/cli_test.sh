@@ -136,6 +136,12 @@ if has_command train; then
   check train-seam-init 0 "$BIN" train seam --cache "$TMP/tiny" --out "$TMP/s3.pt" --init "$TMP/s.pt" \
     --pretrain-epochs 0 --epochs 1 --widths 4 8 -j 1
   expect_output train-seam-init "starting from the weights of $TMP/s.pt"
+  check train-seam-copy-weight 0 "$BIN" train seam --cache "$TMP/tiny_joined" --out "$TMP/s7.pt" --init "$TMP/s.pt" \
+    --pretrain-epochs 0 --epochs 1 --widths 4 8 -j 1 --copy-weight 0.5
+  expect_output train-seam-copy-weight "made copies weighted 0.5"
+  check train-seam-copy-weight-bad 105 "$BIN" train seam --cache "$TMP/tiny_joined" --out "$TMP/s8.pt" \
+    --pretrain-epochs 0 --epochs 1 --widths 4 8 -j 1 --copy-weight 0
+  expect_absent train-seam-copy-weight-bad "$TMP/s8.pt"
   check train-seam-init-mismatch 1 "$BIN" train seam --cache "$TMP/tiny" --out "$TMP/s4.pt" --init "$TMP/s.pt" \
     --pretrain-epochs 0 --epochs 1 --widths 4 8 16 -j 1 -q
   expect_output train-seam-init-mismatch "differ from the requested"

@@ -147,6 +147,17 @@ TEST(RareSeamWeights, RarerLabelPairsWeighMore) {
   EXPECT_NEAR(rare_seam_weights(gs, 2.0, 3.0)[3], 3.0, 1e-12);  // 16, capped
 }
 
+// Made copies (`dataset build --joined` / `--cuts`: ids with '#') weigh `copy_weight`.
+TEST(CopyWeights, MadeCopiesWeighTheGivenWeight) {
+  std::vector<raster::CachedGarment> gs(3);
+  gs[0].id = "rand_A";
+  gs[1].id = "rand_A#joined";
+  gs[2].id = "rand_A#cut";
+  EXPECT_EQ(copy_weights(gs, 1.0), std::vector<double>(3, 1.0));
+  EXPECT_EQ(copy_weights(gs, 0.25), (std::vector<double>{1.0, 0.25, 0.25}));
+  EXPECT_THROW(copy_weights(gs, 0.0), Error);
+}
+
 TEST(SeamTrain, BothPhasesBestModelAndResume) {
   nn::test::set_up(5);
   const std::string dir = ::testing::TempDir() + "seamnet_seamtrain_run";
