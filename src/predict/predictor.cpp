@@ -932,11 +932,12 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
       partners[static_cast<size_t>(e.panel_b)].push_back(e.panel_a);
     }
     std::set<std::pair<int, int>> tubes;  // in-group pairs kept so far (a < b)
+    auto tube_key = [](int a, int b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
     auto linked = [&](int g, int h, bool use_tubes) {
       for (int q : partners[static_cast<size_t>(g)])
         for (int r : partners[static_cast<size_t>(h)]) {
           if (q == r || connectivity[static_cast<size_t>(q)][static_cast<size_t>(r)] >= link_probability) return true;
-          if (use_tubes && tubes.count({std::min(q, r), std::max(q, r)})) return true;
+          if (use_tubes && tubes.count(tube_key(q, r))) return true;
         }
       return false;
     };
@@ -959,7 +960,7 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
         for (size_t m = 0; m < in_group.size(); ++m) {
           const PairEvidence& e = evidence[in_group[m]];
           if (link[m]) {
-            tubes.insert({std::min(e.panel_a, e.panel_b), std::max(e.panel_a, e.panel_b)});
+            tubes.insert(tube_key(e.panel_a, e.panel_b));
           } else if (has_link[e.panel_a] || has_link[e.panel_b]) {
             removed[in_group[m]] = true;
             ++count;
@@ -999,7 +1000,7 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
         const PairEvidence& e = evidence[k];
         if (removed[k] || e.panel_a == e.panel_b || group[static_cast<size_t>(e.panel_a)] != group[static_cast<size_t>(e.panel_b)])
           continue;
-        if (!tubes.count({std::min(e.panel_a, e.panel_b), std::max(e.panel_a, e.panel_b)})) continue;
+        if (!tubes.count(tube_key(e.panel_a, e.panel_b))) continue;
         // GarmentCode draws a tube's back half mirrored: its two halves' loops run opposite ways.
         if (clockwise.size() == static_cast<size_t>(n) &&
             clockwise[static_cast<size_t>(e.panel_a)] == clockwise[static_cast<size_t>(e.panel_b)])
@@ -1007,7 +1008,7 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
         const int q = clear_best(e.panel_a), r = clear_best(e.panel_b);
         if (q < 0 || r < 0) continue;
         if (q != r && connectivity[static_cast<size_t>(q)][static_cast<size_t>(r)] < link_probability &&
-            !tubes.count({std::min(q, r), std::max(q, r)}))
+            !tubes.count(tube_key(q, r)))
           continue;
         raise.push_back(k);
         ++times[e.panel_a];
