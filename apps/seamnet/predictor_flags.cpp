@@ -46,6 +46,11 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-uncross", f.no_uncross,
                "keep a pair's two seams as reconstructed even where their junctions agree better with the partners' "
                "sides exchanged (ablation)");
+  cmd.add_option("--collar-edge-probability", f.collar_edge_probability,
+                 "a candidate pair of a collar and a bodice with an edge of the same length is believed at least this "
+                 "much in reconstruction (0: as stage 1 says)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd.add_flag("--no-raise-tubes", f.no_raise_tubes,
                "leave a tube of two equal copies (a cuff's halves) with stage 1's share of the copy's belief instead of "
                "the probability that the copy has any tube partner (ablation)");
@@ -116,6 +121,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.drop_disagreeing_cm = f.drop_disagreeing_cm;
   po.uncross_seams = !f.no_uncross;
   po.raise_tube_pairs = !f.no_raise_tubes;
+  po.collar_edge_probability = f.collar_edge_probability;
   if (f.no_rescale) po.rescale_factors.clear();
   po.unsewn_halves_whole = !f.no_unsewn_whole;
 }

@@ -20,6 +20,7 @@ struct PredictorFlags {
   std::string orientation = "grain";
   bool no_uncross = false;
   bool no_raise_tubes = false;
+  double collar_edge_probability = PredictorOptions().collar_edge_probability;
   double drop_disagreeing_cm = PredictorOptions().drop_disagreeing_cm;
   std::vector<double> rescale = PredictorOptions().rescale_factors;
   bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false,

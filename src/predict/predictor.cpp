@@ -1047,6 +1047,42 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
   return count;
 }
 
+std::vector<std::vector<double>> edge_lengths(const std::vector<std::vector<double>>& corners,
+                                              const std::vector<double>& loop_length) {
+  std::vector<std::vector<double>> out;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    std::vector<double> c = corners[i], lengths;
+    std::sort(c.begin(), c.end());
+    for (size_t k = 0; k < c.size(); ++k) lengths.push_back((k + 1 < c.size() ? c[k + 1] : c[0] + loop_length[i]) - c[k]);
+    out.push_back(std::move(lengths));
+  }
+  return out;
+}
+
+int believe_collars_by_edge_length(std::vector<PairEvidence>& evidence, const std::vector<int>& labels,
+                                   const std::vector<std::vector<double>>& edge_lengths, double probability,
+                                   double min_cm, double tolerance_cm) {
+  const int collar = static_cast<int>(PanelLabel::kCollar);
+  auto is_torso = [](int l) {
+    return l == static_cast<int>(PanelLabel::kFrontBodice) || l == static_cast<int>(PanelLabel::kBackBodice);
+  };
+  int raised = 0;
+  for (PairEvidence& e : evidence) {
+    if (e.panel_a == e.panel_b) continue;
+    const int la = labels.at(static_cast<size_t>(e.panel_a)), lb = labels.at(static_cast<size_t>(e.panel_b));
+    if (!((la == collar && is_torso(lb)) || (lb == collar && is_torso(la)))) continue;
+    bool match = false;
+    for (double x : edge_lengths.at(static_cast<size_t>(e.panel_a)))
+      for (double y : edge_lengths.at(static_cast<size_t>(e.panel_b)))
+        match = match || (x >= min_cm && y >= min_cm && std::abs(x - y) <= tolerance_cm);
+    if (match && e.pair_probability < probability) {
+      e.pair_probability = probability;
+      ++raised;
+    }
+  }
+  return raised;
+}
+
 void PredictorOptions::use_models(const std::string& dir) {
   const std::filesystem::path d(dir);
   topology_model = (d / "topology.pt").string();
@@ -1779,6 +1815,13 @@ Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints
     canon = raster::canonicalise(pattern, plain);
   } else {
     for (const auto& panel : in2.panels) canon.push_back(panel.boundary);
+  }
+  if (options_.collar_edge_probability > 0) {
+    std::vector<double> loop_length;
+    for (const Boundary& b : boundaries) loop_length.push_back(b.length());
+    believe_collars_by_edge_length(
+        evidence, out.labels, edge_lengths(real_vertices(canon, options_.reconstruct.corner_turn_deg), loop_length),
+        options_.collar_edge_probability);
   }
   if (options_.ring_interchangeable) {
     std::vector<InterchangeableRing> rings;

@@ -221,6 +221,11 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   check predict-no-junction-directions 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_njd.json" \
     --no-junction-directions -j 1
   check predict-no-uncross 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nu.json" --no-uncross -j 1
+  check predict-collar-edge-off 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ce.json" \
+    --collar-edge-probability 0 -j 1
+  check predict-collar-edge-bad 105 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ceb.json" \
+    --collar-edge-probability 2 -j 1
+  expect_absent predict-collar-edge-bad "$TMP/pred_ceb.json"
   check predict-no-raise-tubes 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nrt.json" --no-raise-tubes -j 1
   cmp -s "$TMP/pred.json" "$TMP/pred_nrt.json" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-raise-tubes: output differs without identical panels"; }

@@ -596,6 +596,34 @@ TEST(AssignInterchangeable, TubesOfOppositelyDrawnCopiesTakeTheCopysWholeBelief)
   EXPECT_NEAR(probability_of(unclear, 4, 5), 0.6, 1e-9);
 }
 
+TEST(EdgeLengths, StretchesBetweenCornersAroundTheLoop) {
+  const auto lengths = edge_lengths({{30, 0, 10}, {}}, {50, 20});
+  ASSERT_EQ(lengths.size(), 2u);
+  EXPECT_EQ(lengths[0], (std::vector<double>{10, 20, 20}));  // 0–10, 10–30, 30–50 (wrapping)
+  EXPECT_TRUE(lengths[1].empty());
+}
+
+TEST(BelieveCollarsByEdgeLength, CollarAndBodiceWithAnEqualEdge) {
+  // Panels: 0 collar, 1 front bodice, 2 back bodice, 3 sleeve. The collar's 35.45 cm edge matches
+  // the front's (within 0.2 cm), not the back's 22.9 cm; a sleeve is never raised.
+  const int collar = static_cast<int>(PanelLabel::kCollar), front = static_cast<int>(PanelLabel::kFrontBodice),
+            back = static_cast<int>(PanelLabel::kBackBodice), sleeve = static_cast<int>(PanelLabel::kLeftSleeve);
+  const std::vector<int> labels = {collar, front, back, sleeve};
+  const std::vector<std::vector<double>> lengths = {{4, 35.45, 4, 35.3}, {35.6, 60, 20}, {22.9, 50}, {35.45, 30}};
+  auto ev = std::vector<PairEvidence>{{0, 1, reading({0}), reading({0}), 0.25},
+                                      {0, 2, reading({0}), reading({0}), 0.52},
+                                      {0, 3, reading({0}), reading({0}), 0.3},
+                                      {1, 0, reading({0}), reading({0}), 0.9}};
+  EXPECT_EQ(believe_collars_by_edge_length(ev, labels, lengths, 0.7), 1);
+  EXPECT_DOUBLE_EQ(ev[0].pair_probability, 0.7);
+  EXPECT_DOUBLE_EQ(ev[1].pair_probability, 0.52);  // no equal edge
+  EXPECT_DOUBLE_EQ(ev[2].pair_probability, 0.3);   // not a bodice
+  EXPECT_DOUBLE_EQ(ev[3].pair_probability, 0.9);   // already believed more
+  // Edges under min_cm do not count: the collar's 4 cm ends against a 4 cm edge.
+  auto short_edges = std::vector<PairEvidence>{{0, 2, reading({0}), reading({0}), 0.2}};
+  EXPECT_EQ(believe_collars_by_edge_length(short_edges, labels, {{4, 10}, {}, {4, 50}, {}}, 0.7), 0);
+}
+
 // `k` identical 10 × 30 rectangles (loop of 80 cm from the bottom-left corner, counter-clockwise:
 // bottom [0, 10), right [10, 40), top [40, 50), left [50, 80)), sampled every cm; every in-group
 // pair reads 0.4 on both long sides of both panels. Panel k is another piece sewn to panel 0.

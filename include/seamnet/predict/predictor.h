@@ -250,6 +250,15 @@ struct PredictorOptions {
   /// no garment lower; strict 0.8392 → 0.8395 (gc-mean 0.8175 → 0.8162: tubes of copies the file
   /// names the other way round).
   bool raise_tube_pairs = true;
+  /// > 0: a candidate pair of a collar and a front or back bodice (stage 1's labels) with an edge
+  /// of the same length (believe_collars_by_edge_length) is believed at least this much in
+  /// reconstruction: GarmentCode sews a collar stand on its neckline length for length, and stage
+  /// 1, one label for every collar piece, reads collar fronts and backs the wrong way round (p 0.25
+  /// for the true pairs, 0.52 for the swapped ones, rand_OCYJ9TEWHX). gcd val, anonymised: point F1
+  /// up to interchangeable panels 0.9384 → 0.9392, gc-mean 0.9439 → 0.9448, no garment lower;
+  /// strict 0.8395 → 0.8393 / 0.8162 → 0.8169. Raising such pairs to candidates before stage 2
+  /// instead gave 0.9386 (0.8383).
+  double collar_edge_probability = 0.7;
   /// Stage 1's front and back probabilities of a bodice or trouser piece are merged into the label
   /// its loop direction names (GarmentCode: fronts counter-clockwise, backs clockwise; in the gcd
   /// corpus without exception for torsos and trouser pieces); GarmentCode JSON input only. gcd val,
@@ -474,6 +483,18 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
                            const std::vector<std::vector<double>>& connectivity = {}, int max_members = 0,
                            double link_probability = 0.5, const std::vector<bool>& clockwise = {},
                            bool raise_tubes = false);
+
+/// Per panel, the lengths of the stretches between consecutive `corners` (stored-loop positions,
+/// any order) around a loop of length loop_length[i]; none where a panel has no corner.
+std::vector<std::vector<double>> edge_lengths(const std::vector<std::vector<double>>& corners,
+                                              const std::vector<double>& loop_length);
+
+/// Pairs of a collar and a front or back bodice (by `labels`) whose panels have an edge each of at
+/// least `min_cm` with lengths within `tolerance_cm` (per panel `edge_lengths`) get pair
+/// probability at least `probability`. Returns the number of pairs raised.
+int believe_collars_by_edge_length(std::vector<PairEvidence>& evidence, const std::vector<int>& labels,
+                                   const std::vector<std::vector<double>>& edge_lengths, double probability,
+                                   double min_cm = 8.0, double tolerance_cm = 0.2);
 
 /// Per panel, the stored-loop positions of the canonical boundary's junctions (raster/canonical.h:
 /// the vertices an edge was merely split at are merged away, as a real CAD export has none) where
