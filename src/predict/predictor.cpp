@@ -139,6 +139,10 @@ double mean_on_probability(const std::vector<float>& prob) {
   return n ? sum / n : 0.0;
 }
 
+bool is_bodice(int label) {
+  return label == static_cast<int>(PanelLabel::kFrontBodice) || label == static_cast<int>(PanelLabel::kBackBodice);
+}
+
 }  // namespace
 
 namespace {
@@ -1063,14 +1067,11 @@ int believe_collars_by_edge_length(std::vector<PairEvidence>& evidence, const st
                                    const std::vector<std::vector<double>>& edge_lengths, double probability,
                                    double min_cm, double tolerance_cm) {
   const int collar = static_cast<int>(PanelLabel::kCollar);
-  auto is_torso = [](int l) {
-    return l == static_cast<int>(PanelLabel::kFrontBodice) || l == static_cast<int>(PanelLabel::kBackBodice);
-  };
   int raised = 0;
   for (PairEvidence& e : evidence) {
     if (e.panel_a == e.panel_b) continue;
     const int la = labels.at(static_cast<size_t>(e.panel_a)), lb = labels.at(static_cast<size_t>(e.panel_b));
-    if (!((la == collar && is_torso(lb)) || (lb == collar && is_torso(la)))) continue;
+    if (!((la == collar && is_bodice(lb)) || (lb == collar && is_bodice(la)))) continue;
     bool match = false;
     for (double x : edge_lengths.at(static_cast<size_t>(e.panel_a)))
       for (double y : edge_lengths.at(static_cast<size_t>(e.panel_b)))
@@ -1183,10 +1184,6 @@ bool is_trouser_piece(int l) {
 }
 bool is_follower_piece(int l) {
   return label_in(l, {PanelLabel::kLeftSleeve, PanelLabel::kRightSleeve, PanelLabel::kCollar, PanelLabel::kWaistband});
-}
-
-bool is_bodice(int label) {
-  return label == static_cast<int>(PanelLabel::kFrontBodice) || label == static_cast<int>(PanelLabel::kBackBodice);
 }
 
 }  // namespace
