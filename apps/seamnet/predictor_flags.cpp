@@ -51,6 +51,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                  "much in reconstruction (0: as stage 1 says)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd.add_flag("--no-canonical-starts", f.no_canonical_starts,
+               "read every loop from the vertex the file starts it at instead of from its highest corner (the "
+               "result then depends on where the file starts each loop; ablation)");
   cmd.add_flag("--no-raise-tubes", f.no_raise_tubes,
                "leave a tube of two equal copies (a cuff's halves) with stage 1's share of the copy's belief instead of "
                "the probability that the copy has any tube partner (ablation)");
@@ -121,6 +124,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.drop_disagreeing_cm = f.drop_disagreeing_cm;
   po.uncross_seams = !f.no_uncross;
   po.raise_tube_pairs = !f.no_raise_tubes;
+  po.canonical_starts = !f.no_canonical_starts;
   po.collar_edge_probability = f.collar_edge_probability;
   if (f.no_rescale) po.rescale_factors.clear();
   po.unsewn_halves_whole = !f.no_unsewn_whole;

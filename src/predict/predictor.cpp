@@ -615,6 +615,24 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
         } while (std::next_permutation(cyc.begin() + 1, cyc.end()));
         cyc = best_order;
       }
+      // Where the path starts, the members start: at the longest partner that does not follow its
+      // mirror twin (a side seam, not the centre front or back between two halves). Partners of
+      // one length used to be taken in the order of float noise in their lengths.
+      if (J >= 2) {
+        size_t first = 0;
+        double first_cm = -1;
+        for (size_t j = 0; j < J; ++j) {
+          const Partner& x = partners[cyc[j]];
+          const double lx = boundaries[static_cast<size_t>(x.panel)].length();
+          const double lp = boundaries[static_cast<size_t>(partners[cyc[(j + J - 1) % J]].panel)].length();
+          if (std::abs(lx - lp) <= 1e-3 * std::max(lx, lp)) continue;
+          if (x.length_cm > first_cm + 1e-6 * x.length_cm) {
+            first = j;
+            first_cm = x.length_cm;
+          }
+        }
+        std::rotate(cyc.begin(), cyc.begin() + static_cast<long>(first), cyc.end());
+      }
       // Lay both end to end on one path, the members' scaled to the partners' length.
       double start = 0;
       std::vector<PairEvidence> made;
@@ -682,7 +700,9 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
 std::vector<std::vector<double>> real_vertices(const std::vector<raster::CanonicalBoundary>& panels, double turn_deg) {
   std::vector<std::vector<double>> out;
   for (const raster::CanonicalBoundary& b : panels) {
-    const double loop = b.length();
+    // Stored positions wrap at the stored loop's length (the canonical loop's differs from it by
+    // the rounding of Bézier control points, ~1e-6 cm: the corner at stored 0 was lost with it).
+    const double loop = b.stored_length();
     auto ends = [&](int j) {
       const auto& piece = b.pieces()[static_cast<size_t>(j)];
       return std::array<double, 2>{std::fmod(piece.stored_from_cm, loop),
@@ -690,7 +710,7 @@ std::vector<std::vector<double>> real_vertices(const std::vector<raster::Canonic
     };
     auto same = [&](double x, double y) {
       const double d = std::abs(x - y);
-      return std::min(d, loop - d) < 1e-6;
+      return std::min(d, loop - d) < 1e-4;
     };
     std::vector<double> v;
     const int n = b.piece_count();
@@ -701,7 +721,7 @@ std::vector<std::vector<double>> real_vertices(const std::vector<raster::Canonic
       const auto here = ends(j), before = ends((j + n - 1) % n);
       for (double x : here)
         if (n == 1 || same(x, before[0]) || same(x, before[1])) {
-          v.push_back(x);
+          v.push_back(same(x, 0.0) ? 0.0 : x);  // the loop's start as 0, not as its length
           break;
         }
     }
@@ -1640,7 +1660,21 @@ void debug_dump(const char* stage, const std::vector<PairEvidence>& evidence, co
 
 }  // namespace
 
-Prediction Predictor::predict_as_given(const Pattern& pattern, const OracleHints* oracle, bool redrawn) const {
+Prediction Predictor::predict_as_given(const Pattern& input, const OracleHints* oracle, bool redrawn) const {
+  if (!options_.canonical_starts) return predict_loops_as_given(input, oracle, redrawn);
+  raster::CanonOptions canon = seam_input_.canon;
+  canon.resample_spacing_cm = 0;
+  std::vector<double> offset;
+  Prediction out = predict_loops_as_given(raster::with_canonical_starts(input, &offset, canon), oracle, redrawn);
+  for (Seam& s : out.seams)
+    for (auto [panel, side] : {std::make_pair(s.panel_a, &s.a), std::make_pair(s.panel_b, &s.b)}) {
+      const double shift = offset.at(static_cast<size_t>(panel));
+      if (shift != 0) side->start_cm = Boundary(input.panels[static_cast<size_t>(panel)]).wrap(side->start_cm + shift);
+    }
+  return out;
+}
+
+Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const OracleHints* oracle, bool redrawn) const {
   torch::NoGradGuard no_grad;
   Prediction out;
   out.connectivity_threshold = threshold_;

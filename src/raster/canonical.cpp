@@ -594,4 +594,39 @@ std::vector<CanonicalBoundary> canonicalise(const Pattern& pattern, const CanonO
   return out;
 }
 
+Pattern with_canonical_starts(const Pattern& pattern, std::vector<double>* offset_cm, const CanonOptions& options) {
+  Pattern out = pattern;
+  std::vector<int> shift(pattern.panels.size(), 0);
+  if (offset_cm) offset_cm->assign(pattern.panels.size(), 0.0);
+  for (size_t i = 0; i < pattern.panels.size(); ++i) {
+    Panel& panel = out.panels[i];
+    const int n = static_cast<int>(panel.edges.size());
+    const CanonicalBoundary canon(pattern.panels[i], options);
+    if (canon.corner_pieces().empty() || n < 2) continue;  // the canonical start lies inside an edge
+    const Boundary b(pattern.panels[i]);
+    const double s0 = canon.to_stored(0.0), L = b.length();
+    int first = -1;
+    double best = 1e-6 * std::max(1.0, L);
+    for (int k = 0; k < n; ++k) {
+      const double d = std::abs(b.edge_start(k) - s0);
+      if (std::min(d, L - d) <= best) {
+        best = std::min(d, L - d);
+        first = k;
+      }
+    }
+    if (first <= 0) continue;
+    std::rotate(panel.edges.begin(), panel.edges.begin() + first, panel.edges.end());
+    shift[i] = first;
+    if (offset_cm) (*offset_cm)[i] = b.edge_start(first);
+  }
+  for (Stitch& st : out.stitches)
+    for (EdgeRef* r : {&st.a, &st.b})
+      if (r->panel >= 0 && static_cast<size_t>(r->panel) < shift.size() && r->edge >= 0) {
+        const int n = static_cast<int>(out.panels[static_cast<size_t>(r->panel)].edges.size());
+        r->edge = (r->edge - shift[static_cast<size_t>(r->panel)] + n) % n;
+      }
+  return out;
+}
+
+
 }  // namespace seamnet::raster

@@ -226,5 +226,49 @@ TEST(RasterCanonical, SplitMixIsDeterministic) {
   EXPECT_NEAR(sq / 20000, 1.0, 0.05);
 }
 
+TEST(RasterCanonical, WithCanonicalStartsRotatesEachLoopToItsHighestCorner) {
+  Pattern p;
+  // A 20 × 30 rectangle stored counter-clockwise from (20, 0): edges right, top, left, bottom.
+  p.panels.push_back(polygon({{20, 0}, {20, 30}, {0, 30}, {0, 0}}));
+  // The same stored clockwise from (0, 0): edges left, top, right, bottom; its highest corner,
+  // (0, 30), is vertex 1.
+  p.panels.push_back(polygon({{0, 0}, {0, 30}, {20, 30}, {20, 0}}));
+  // A circle (no corner) keeps its start.
+  std::vector<Curve> cs;
+  for (int k = 0; k < 4; ++k) cs.push_back(Curve::arc({0, 0}, 10.0, k * kPi / 2, kPi / 2));
+  p.panels.push_back(panel_from_curves(cs, "circle"));
+  p.stitches.push_back({{0, 1}, {1, 3}, false});  // rectangle 0's top with rectangle 1's bottom
+  std::vector<double> offset;
+  const Pattern q = with_canonical_starts(p, &offset);
+  ASSERT_EQ(q.panels.size(), 3u);
+  ASSERT_EQ(offset.size(), 3u);
+  // The canonical start is the corner with the largest y, then the smallest x: (0, 30).
+  EXPECT_EQ(q.panels[0].vertices[static_cast<size_t>(q.panels[0].edges[0].v0)], Vec2(0, 30));
+  EXPECT_NEAR(offset[0], 30 + 20, 1e-12);  // right and top come before it
+  EXPECT_EQ(q.panels[1].vertices[static_cast<size_t>(q.panels[1].edges[0].v0)], Vec2(0, 30));
+  EXPECT_NEAR(offset[1], 30, 1e-12);
+  EXPECT_EQ(offset[2], 0.0);
+  for (size_t i = 0; i < 3; ++i) {
+    ASSERT_EQ(q.panels[i].edges.size(), p.panels[i].edges.size());
+    EXPECT_NO_THROW(validate_panel(q.panels[i]));
+    EXPECT_NEAR(q.panels[i].perimeter(), p.panels[i].perimeter(), 1e-9);
+  }
+  EXPECT_EQ(q.panels[2].edges[0].v0, p.panels[2].edges[0].v0);
+  // The stitch names the same edges: rectangle 0's top (edge 1, two before its new start) is now
+  // its last edge, rectangle 1's bottom (edge 3) its edge 2.
+  ASSERT_EQ(q.stitches.size(), 1u);
+  EXPECT_EQ(q.stitches[0].a.edge, 3);
+  EXPECT_EQ(q.stitches[0].b.edge, 2);
+  // Already canonical: nothing moves.
+  std::vector<double> again;
+  const Pattern r = with_canonical_starts(q, &again);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(again[i], 0.0);
+    EXPECT_EQ(r.panels[i].edges[0].v0, q.panels[i].edges[0].v0);
+  }
+  // The canonical loops themselves are the same whichever vertex the file starts at.
+  for (size_t i = 0; i < 3; ++i) expect_same_pieces(CanonicalBoundary(p.panels[i]), CanonicalBoundary(q.panels[i]));
+}
+
 }  // namespace
 }  // namespace seamnet::raster

@@ -42,6 +42,18 @@ std::string make_models(const std::string& name, double threshold) {
   return dir;
 }
 
+// Options that load the models in `dir` and keep every candidate pair, self pair and seam (the
+// untrained nets' readings are weak).
+PredictorOptions keep_everything(const std::string& dir) {
+  PredictorOptions o;
+  o.topology_model = dir + "/topology.pt";
+  o.seam_model = dir + "/seam.pt";
+  o.connectivity_threshold = 0.0;
+  o.self_pair_min_confidence = 0.0;
+  o.reconstruct.min_seam_confidence = 0.0;
+  return o;
+}
+
 class PredictorTest : public ::testing::Test {
  protected:
   void SetUp() override { nn::test::set_up(7); }
@@ -77,6 +89,43 @@ TEST_F(PredictorTest, RunsEndToEndAndWritesALoadablePattern) {
   EXPECT_EQ(again.seams.size(), pred.seams.size());
 }
 
+// Where a file starts each loop (a CAD export's choice, an anonymiser's) changes nothing: the seams
+// of the pattern with every panel's edges rotated are the original seams, moved along the loops.
+TEST_F(PredictorTest, SeamsDoNotDependOnWhereTheFileStartsEachLoop) {
+  const std::string dir = make_models("starts", 0.0);
+  PredictorOptions o = keep_everything(dir);
+  const Predictor predictor(o);
+  const Pattern p = read_garmentcode(std::string(SEAMNET_TEST_DATA) + "/raster/skirt_dart.json");
+  Pattern turned = p;
+  turned.stitches.clear();
+  std::vector<double> shift;
+  for (size_t i = 0; i < p.panels.size(); ++i) {
+    auto& edges = turned.panels[i].edges;
+    const int k = static_cast<int>((i + 1) % edges.size());
+    std::rotate(edges.begin(), edges.begin() + k, edges.end());
+    shift.push_back(Boundary(p.panels[i]).edge_start(k));
+  }
+  const Prediction a = predictor.predict(p), b = predictor.predict(turned);
+  ASSERT_FALSE(a.seams.empty());
+  ASSERT_EQ(a.seams.size(), b.seams.size());
+  auto key = [&](const Seam& s, bool moved) {
+    auto at = [&](int panel, double x) {
+      const Boundary loop(p.panels[static_cast<size_t>(panel)]);
+      const double y = loop.wrap(x + (moved ? shift[static_cast<size_t>(panel)] : 0.0));
+      return std::round(1e4 * (y > loop.length() - 1e-5 ? 0.0 : y));
+    };
+    return std::array<double, 6>{double(s.panel_a), double(s.panel_b), at(s.panel_a, s.a.start_cm),
+                                 std::round(1e4 * s.a.length_cm), at(s.panel_b, s.b.start_cm), std::round(1e4 * s.b.length_cm)};
+  };
+  std::vector<std::array<double, 6>> ka, kb;
+  for (const Seam& s : a.seams) ka.push_back(key(s, false));
+  for (const Seam& s : b.seams) kb.push_back(key(s, true));
+  std::sort(ka.begin(), ka.end());
+  std::sort(kb.begin(), kb.end());
+  EXPECT_EQ(ka, kb);
+  EXPECT_EQ(a.labels, b.labels);
+}
+
 // Excluded pairs (the CAD halves path passes a bodice's two halves) are never candidates, while
 // every other pair above the threshold stays one.
 TEST_F(PredictorTest, ExcludedPairsAreNeverCandidates) {
@@ -102,12 +151,7 @@ TEST_F(PredictorTest, ExcludedPairsAreNeverCandidates) {
 // is on the input's panels and geometry.
 TEST_F(PredictorTest, CadPiecesAreSeenUprightAndAsHalvesButReportedWhole) {
   const std::string dir = make_models("cad", 0.0);
-  PredictorOptions o;
-  o.topology_model = dir + "/topology.pt";
-  o.seam_model = dir + "/seam.pt";
-  o.connectivity_threshold = 0.0;
-  o.self_pair_min_confidence = 0.0;
-  o.reconstruct.min_seam_confidence = 0.0;
+  PredictorOptions o = keep_everything(dir);
   o.unsewn_halves_whole = false;  // the untrained nets may leave the halves unsewn: see below
   const Predictor predictor(o);
   Pattern p;
@@ -801,6 +845,54 @@ TEST(ShareRingPartners, LeavesPartnersWhoseLengthDoesNotMatch) {
   EXPECT_EQ(share_ring_partners(c.evidence, {}, c.boundaries, c.connectivity, {}, 0.2, 2.0), 0);
 }
 
+TEST(ShareRingPartners, ThePathStartsAtASideSeamNotBetweenTwins) {
+  namespace tp = testing_patterns;
+  // The five gores of ring_case under three partners, every gore–partner pair reading 0.5 on the
+  // gore's top and on the partner's bottom: front halves A (21 × 9) and A' (22 × 8, the same loop
+  // length: A's mirror twin) and a back B (11 × 9). The partners' own pairs link A's run end to
+  // A''s start, A''s end to B's start and B's end to A's start: along the waist A, A', B.
+  RingCase c = ring_case(5);
+  c.pattern.panels.back() = tp::rect("a", 0, 0, 21, 9);
+  c.pattern.panels.push_back(tp::rect("a2", 0, 0, 22, 8));
+  c.pattern.panels.push_back(tp::rect("b", 0, 0, 11, 9));
+  c.boundaries = make_boundaries(c.pattern);
+  c.group = {0, 0, 0, 0, 0, 1, 2, 3};
+  c.connectivity.assign(8, std::vector<double>(8, 0.3));
+  c.evidence.pop_back();
+  const int a = 5, a2 = 6, b = 7;
+  const std::map<int, int> loop = {{a, 60}, {a2, 60}, {b, 40}}, bottom = {{a, 21}, {a2, 22}, {b, 11}};
+  for (int g = 0; g < 5; ++g)
+    for (int q : {a, a2, b}) {
+      std::vector<float> top(80, 0.0f), under(static_cast<size_t>(loop.at(q)), 0.0f);
+      for (int x = 41; x <= 49; ++x) top[static_cast<size_t>(x)] = 0.5f;
+      for (int x = 0; x < bottom.at(q); ++x) under[static_cast<size_t>(x)] = 0.5f;
+      c.evidence.push_back({g, q, reading(top), reading(under), 0.3});
+    }
+  auto link = [&](int x, int y) {  // x's run end meets y's run start
+    std::vector<float> px(static_cast<size_t>(loop.at(x)), 0.0f), py(static_cast<size_t>(loop.at(y)), 0.0f);
+    for (int d = -1; d <= 2; ++d) px[static_cast<size_t>(bottom.at(x) + d)] = 0.9f;
+    for (int d = -2; d <= 1; ++d) py[static_cast<size_t>((d + loop.at(y)) % loop.at(y))] = 0.9f;
+    if (x < y) c.evidence.push_back({x, y, reading(px), reading(py), 0.9});
+    else c.evidence.push_back({y, x, reading(py), reading(px), 0.9});
+  };
+  link(a, a2);
+  link(a2, b);
+  link(b, a);
+  std::vector<InterchangeableRing> rings;
+  ASSERT_EQ(ring_interchangeable(c.evidence, c.group, c.boundaries, c.connectivity, 0.2, 2.0, 5, &rings), 1);
+  ASSERT_EQ(share_ring_partners(c.evidence, rings, c.boundaries, c.connectivity,
+                                real_vertices(raster::canonicalise(c.pattern), 20.0), 0.2, 2.0),
+            1);
+  // A' lights the longest run, but it follows its twin: the first member starts where A's run
+  // starts (the side seam after B), not at A''s (the centre front after A).
+  bool first_on_a = false;
+  for (const PairEvidence& e : c.evidence) {
+    if (e.panel_a == 0 && e.panel_b == a) first_on_a = e.b.prob[1] > 0;
+    if (e.panel_a == 0 && e.panel_b == a2) EXPECT_EQ(e.b.prob[1], 0.0f);
+  }
+  EXPECT_TRUE(first_on_a);
+}
+
 // Twin claims. P (20 × 30) has its bottom edge [0, 20] claimed by two pairs: with Q1 (20 × 10), whose
 // top edge [30, 50] is 20 cm long, and with Q2, whose top edge is `q2_width` long. Both readings are
 // sampled every ½ cm and read 0.9 on the claimed stretch.
@@ -855,6 +947,31 @@ TEST(RealVertices, SplitOnlyVerticesAreNotVertices) {
     EXPECT_NEAR(v[0][k], ccw[k], 1e-9);
     EXPECT_NEAR(v[1][k], cw[k], 1e-9);
   }
+}
+
+TEST(RealVertices, TheCornerAtTheLoopStartNextToARoundedBezier) {
+  namespace tp = testing_patterns;
+  // A 20 × 30 panel whose bottom is a cubic: rounding its control points to the canonical grid
+  // makes the canonical loop 1.8e-6 cm shorter than the stored one, and the corner at stored 0
+  // (bottom-left) used to be lost in that difference.
+  Pattern p;
+  const double c = 0.5772157;
+  p.panels = {tp::make_panel("p", {Curve::cubic({0, 0}, {7 + c, -3 - c}, {14 - c, 3 + c}, {20, 0}),
+                                   Curve::line({20, 0}, {20, 30}), Curve::line({20, 30}, {0, 30}),
+                                   Curve::line({0, 30}, {0, 0})})};
+  const auto canon = raster::canonicalise(p);
+  ASSERT_GT(canon[0].stored_length() - canon[0].length(), 1e-6);
+  const auto v = real_vertices(canon, 20.0);
+  ASSERT_EQ(v.size(), 1u);
+  const double bottom = Boundary(p.panels[0]).edge_length(0);
+  const std::vector<double> want{0, bottom, bottom + 30, bottom + 50};
+  ASSERT_EQ(v[0].size(), want.size());
+  for (size_t k = 0; k < want.size(); ++k) EXPECT_NEAR(v[0][k], want[k], 1e-6);
+  // Its edge lengths are the four sides.
+  const auto lengths = edge_lengths(v, {Boundary(p.panels[0]).length()});
+  ASSERT_EQ(lengths[0].size(), 4u);
+  EXPECT_NEAR(lengths[0][0], bottom, 1e-6);
+  EXPECT_NEAR(lengths[0][3], 30, 1e-6);
 }
 
 TEST(ResolveTwinClaims, DropsTheTwinWhoseSidesDisagreeInLength) {

@@ -259,6 +259,11 @@ struct PredictorOptions {
   /// strict 0.8395 → 0.8393 / 0.8162 → 0.8169. Raising such pairs to candidates before stage 2
   /// instead gave 0.9386 (0.8383).
   double collar_edge_probability = 0.7;
+  /// The networks and every step after them see each loop started at its canonical start (the
+  /// highest corner; raster::with_canonical_starts) and the seams are moved back onto the loops as
+  /// given: steps that line up the samples of identical panels by index (rings of equal gores)
+  /// then read corresponding points whichever vertex a file starts each copy at.
+  bool canonical_starts = true;
   /// Stage 1's front and back probabilities of a bodice or trouser piece are merged into the label
   /// its loop direction names (GarmentCode: fronts counter-clockwise, backs clockwise; in the gcd
   /// corpus without exception for torsos and trouser pieces); GarmentCode JSON input only. gcd val,
@@ -543,6 +548,8 @@ class Predictor {
   /// (convention_by_labels), so their loops name front and back even though the other loop rules
   /// stay off.
   Prediction predict_as_given(const Pattern& pattern, const OracleHints* oracle, bool redrawn = false) const;
+  /// predict_as_given on loops as stored (no PredictorOptions::canonical_starts).
+  Prediction predict_loops_as_given(const Pattern& pattern, const OracleHints* oracle, bool redrawn) const;
   /// predict without PredictorOptions::rescale_factors.
   Prediction predict_at_scale(const Pattern& pattern, const OracleHints* oracle) const;
   /// Turned CAD input: halves where they apply, results on the input's panels. `keep_whole`

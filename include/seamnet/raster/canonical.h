@@ -141,6 +141,14 @@ class CanonicalBoundary {
 /// One CanonicalBoundary per panel, in pattern order.
 std::vector<CanonicalBoundary> canonicalise(const Pattern& pattern, const CanonOptions& options = {});
 
+/// The pattern with each panel's edge list rotated so that its stored loop starts at the vertex
+/// where its canonical loop starts (the highest corner), stitches re-indexed: a prediction on it
+/// does not depend on which vertex the file happens to start a loop at (a CAD export's, an
+/// anonymiser's). A panel without corners keeps its start. `offset_cm` (optional, per panel): the
+/// input loop's position of the new start, so s_input = wrap(s_new + offset).
+Pattern with_canonical_starts(const Pattern& pattern, std::vector<double>* offset_cm = nullptr,
+                              const CanonOptions& options = {});
+
 /// Panels that are translated copies of each other: equal lengths and, sampled at 128 equal-σ
 /// points from the canonical start, the same points up to one translation, all within `tol_cm`.
 /// Their canonical positions σ then name corresponding points, so a seam moves from one to the
