@@ -12,6 +12,7 @@
 #include "seamnet/core/file_util.h"
 #include "seamnet/io/garmentcode.h"
 #include "seamnet/io/load.h"
+#include "seamnet/raster/canonical.h"
 #include "seamnet/pattern/halves.h"
 #include "seamnet/reconstruct/stitch_writer.h"
 
@@ -29,6 +30,7 @@ struct ConvertArgs {
   double cut = 0;
   uint64_t seed = 1;
   int64_t anonymise = -1;
+  bool merge_splits = false;
   bool quiet = false;
 };
 
@@ -61,6 +63,7 @@ void run_convert(const ConvertArgs& a) {
   if (a.anonymise >= 0)
     pattern = anonymised(pattern, anonymise_seed_for_file(static_cast<uint64_t>(a.anonymise),
                                                           std::filesystem::path(a.input).filename().string()));
+  if (a.merge_splits) pattern = raster::with_split_vertices_merged(pattern);
   const std::string fmt = a.format.empty() ? file_extension(a.input) : a.format;
   GarmentCodeWriteOptions wo;
   if (fmt != "json") wo.units_in_meter = 100;
@@ -99,6 +102,9 @@ void register_convert(CLI::App& app) {
                   "Write the pattern as `eval stitches --anonymise SEED` scores this file: panels shuffled, named "
                   "panel_0, panel_1, …, labels and placement removed (stitches kept)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--merge-splits", args->merge_splits,
+                "Merge the edges GarmentCode split where a seam ends (as `eval stitches --merge-splits` predicts on "
+                "it); the stitches, which name the split edges, are dropped");
   cmd->add_flag("--strict", args->strict, "Reject self-intersecting boundaries instead of warning");
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success (warnings included)");
   cmd->callback([args]() { run_convert(*args); });

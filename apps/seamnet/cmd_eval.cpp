@@ -154,6 +154,9 @@ void register_eval(CLI::App& app) {
   st->add_option("--anonymise", a->eval.anonymise_seed,
                  "score each pattern anonymised as held-out runs are: panels shuffled (this seed), names, labels, placement gone")
       ->check(CLI::Range(0, 2000000000));
+  st->add_flag("--merge-splits", a->eval.merge_splits,
+               "predict on each pattern without the vertices that only split an edge where a seam ends (as held-out "
+               "runs and CAD exports give it), scored against the file's seams");
   st->add_flag("--by-labels", a->by_labels,
                "also print the point samples per pair of ground-truth panel labels (from the files' names), up to interchangeable panels");
   st->add_flag("--oracle-labels", a->oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");

@@ -12,6 +12,7 @@
 #include "seamnet/core/file_util.h"
 #include "seamnet/io/load.h"
 #include "seamnet/pattern/labels.h"
+#include "seamnet/raster/canonical.h"
 #include "seamnet/reconstruct/reconstruct.h"
 
 namespace seamnet {
@@ -74,6 +75,7 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
         std::vector<Seam> gt = seams_from_stitches(truth, bs);
         Pattern input = truth;  // the predictor never sees the stitches
         input.stitches.clear();
+        if (options.merge_splits) input = raster::with_split_vertices_merged(input);
         std::vector<Boundary> bin = make_boundaries(input);
         std::vector<Seam> pred;
         if (options.oracle) {

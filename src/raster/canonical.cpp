@@ -629,4 +629,32 @@ Pattern with_canonical_starts(const Pattern& pattern, std::vector<double>* offse
 }
 
 
+Pattern with_split_vertices_merged(const Pattern& pattern, const CanonOptions& options) {
+  Pattern out = pattern;
+  for (Panel& panel : out.panels) {
+    // Merge forward from edge 0: the loop's start vertex stays, so positions keep their meaning.
+    std::vector<Edge> edges;
+    for (const Edge& e : panel.edges) {
+      Curve merged;
+      if (!edges.empty() && merge_curves(edges.back().curve, e.curve, options.merge_tol_cm, &merged)) {
+        edges.back().curve = merged;
+        edges.back().v1 = e.v1;
+      } else {
+        edges.push_back(e);
+      }
+    }
+    if (edges.size() < 2) continue;  // a loop needs two edges: leave such a panel as it was
+    std::vector<Vec2> vertices;
+    for (size_t k = 0; k < edges.size(); ++k) {
+      vertices.push_back(edges[k].curve.start());
+      edges[k].v0 = static_cast<int>(k);
+      edges[k].v1 = static_cast<int>((k + 1) % edges.size());
+    }
+    panel.vertices = std::move(vertices);
+    panel.edges = std::move(edges);
+  }
+  out.stitches.clear();
+  return out;
+}
+
 }  // namespace seamnet::raster

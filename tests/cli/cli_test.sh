@@ -91,6 +91,12 @@ if has_command convert; then
   check convert-anonymise-again 0 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/anon2.json" --anonymise 3
   cmp -s "$TMP/anon.json" "$TMP/anon2.json" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL convert-anonymise-again: the same seed wrote another order"; }
+  # Without the vertices GarmentCode split edges at (the waistband's), as held-out runs give it.
+  check convert-merge-splits 0 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/merged.json" --merge-splits
+  expect_output convert-merge-splits "3 panels, 0 stitches"
+  check convert-merge-splits-info 0 "$BIN" info "$TMP/merged.json"
+  grep -Eq '^  wb +4 ' "$TMP/out" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL convert-merge-splits-info: the waistband kept its split edge"; }
   check convert-anonymise-bad 105 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/anon3.json" --anonymise -2
   expect_absent convert-anonymise-bad "$TMP/anon3.json"
 fi
@@ -176,6 +182,9 @@ if has_command train; then
   check eval-oracle-anonymised 0 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/m.json" --anonymise 3
   grep "point correspondence" "$TMP/out" | cmp -s - "$TMP/plain.txt" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL eval-oracle-anonymised: scores differ from the file order's"; }
+  check eval-oracle-merged 0 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/m.json" --merge-splits
+  grep "point correspondence" "$TMP/out" | cmp -s - "$TMP/plain.txt" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL eval-oracle-merged: scores differ from the file's own edges'"; }
   check eval-json 0 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/m.json" --json "$TMP/ev.json"
   grep -q '"garments_interchangeable"' "$TMP/ev.json" && grep -q '"garments"' "$TMP/ev.json" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL eval-json: per-garment scores missing"; }

@@ -226,6 +226,41 @@ TEST(RasterCanonical, SplitMixIsDeterministic) {
   EXPECT_NEAR(sq / 20000, 1.0, 0.05);
 }
 
+TEST(RasterCanonical, SplitOnlyVerticesAreMergedAwayButTheStartStays) {
+  // A 10 × 10 square split at three places and at its start: edge 0 is the second half of the
+  // left edge, which ends at vertex 0 = (0, 4) inside it; one cubic split in two; an arc split.
+  Panel p = testing_patterns::make_panel(
+      "p", {Curve::line({0, 4}, {0, 0}), Curve::line({0, 0}, {10, 0}), Curve::line({10, 0}, {10, 10}),
+            Curve::cubic({10, 10}, {7, 13}, {3, 7}, {0, 10}), Curve::line({0, 10}, {0, 4})});
+  p.split_edge(1, 0.3);  // bottom
+  p.split_edge(3, 0.5);  // right
+  p.split_edge(5, 0.4);  // the cubic top
+  Pattern pattern;
+  pattern.panels = {p, testing_patterns::curved_panel("c")};
+  pattern.panels[1].split_edge(3, 0.5);  // the arc
+  pattern.stitches.push_back({{0, 1}, {1, 0}, false});
+  const Pattern m = with_split_vertices_merged(pattern);
+  ASSERT_EQ(m.panels.size(), 2u);
+  // Square: left-lower, bottom, right, top, left-upper: the left edge stays split at the start.
+  ASSERT_EQ(m.panels[0].edges.size(), 5u);
+  ASSERT_EQ(m.panels[1].edges.size(), 4u);
+  EXPECT_TRUE(m.stitches.empty());
+  for (const Panel& q : m.panels) {
+    EXPECT_NO_THROW(validate_panel(q));
+    EXPECT_EQ(q.vertices.size(), q.edges.size());
+  }
+  EXPECT_EQ(m.panels[0].vertices[0], Vec2(0, 4));
+  EXPECT_EQ(m.panels[0].edges[3].curve.kind(), CurveKind::kCubic);
+  EXPECT_EQ(m.panels[1].edges[3].curve.kind(), CurveKind::kArc);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(m.panels[i].perimeter(), pattern.panels[i].perimeter(), 1e-9);
+    expect_same_pieces(CanonicalBoundary(pattern.panels[i]), CanonicalBoundary(m.panels[i]));
+  }
+  // Positions keep their meaning: the point at each stored position is the same.
+  const Boundary before(pattern.panels[0]), after(m.panels[0]);
+  for (double s = 0; s < before.length(); s += 1.7) EXPECT_LT((before.point_at(s) - after.point_at(s)).norm(), 1e-9) << s;
+}
+
 TEST(RasterCanonical, WithCanonicalStartsRotatesEachLoopToItsHighestCorner) {
   Pattern p;
   // A 20 × 30 rectangle stored counter-clockwise from (20, 0): edges right, top, left, bottom.

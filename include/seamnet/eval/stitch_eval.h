@@ -54,6 +54,10 @@ struct StitchEvalOptions {
   /// cuff before the right one), so ties between identical panels broken in file order agree with
   /// the file's names more often than chance would (docs/RESULTS.md "Session 10").
   int64_t anonymise_seed = -1;
+  /// The predictor sees each pattern without its split-only vertices (raster::
+  /// with_split_vertices_merged), as held-out runs and CAD exports give it; scored against the
+  /// file's own seams (positions are unchanged).
+  bool merge_splits = false;
 };
 
 /// Pattern files under `dir` (recursively), sorted; filtered by `ids` when given.

@@ -149,6 +149,13 @@ std::vector<CanonicalBoundary> canonicalise(const Pattern& pattern, const CanonO
 Pattern with_canonical_starts(const Pattern& pattern, std::vector<double>* offset_cm = nullptr,
                               const CanonOptions& options = {});
 
+/// The pattern without the vertices that only split an edge (neighbouring edges that are one curve
+/// continuing, merge_curves), as a real CAD export draws it and held-out runs anonymise it: where
+/// GarmentCode ends a seam inside an edge it splits the edge, so those vertices tell where seams
+/// are. Each loop keeps its start vertex, so stored-loop positions are unchanged. The stitches,
+/// which name the split edges, are dropped.
+Pattern with_split_vertices_merged(const Pattern& pattern, const CanonOptions& options = {});
+
 /// Panels that are translated copies of each other: equal lengths and, sampled at 128 equal-σ
 /// points from the canonical start, the same points up to one translation, all within `tol_cm`.
 /// Their canonical positions σ then name corresponding points, so a seam moves from one to the
