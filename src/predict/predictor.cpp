@@ -1632,11 +1632,21 @@ std::vector<int> pieces_to_mirror_by_seams(const Pattern& pattern, const std::ve
 }
 
 namespace {
+// Per panel, where the loops predict_loops_as_given sees start on the file's loops (canonical
+// starts), so that debug_dump prints the file's positions; null: they are the file's.
+thread_local const std::vector<double>* t_debug_offsets = nullptr;
+
 // With SEAMNET_DEBUG_EVIDENCE set, prints every candidate pair's runs of samples at or above the map
-// threshold (positions in cm along each stored loop, mean map value) to stderr: a diagnosis aid.
+// threshold (positions in cm along each stored loop of the file, mean map value; a run across the
+// file's vertex 0 reads [a..b] with b < a) to stderr: a diagnosis aid.
 void debug_dump(const char* stage, const std::vector<PairEvidence>& evidence, const Pattern& pattern, double thr) {
   if (!std::getenv("SEAMNET_DEBUG_EVIDENCE")) return;
-  auto runs = [&](const BoundaryEvidence& e) {
+  auto file_cm = [&](int panel, double s) {
+    if (!t_debug_offsets) return s;
+    const double off = t_debug_offsets->at(static_cast<size_t>(panel));
+    return off == 0 ? s : Boundary(pattern.panels[static_cast<size_t>(panel)]).wrap(s + off);
+  };
+  auto runs = [&](const BoundaryEvidence& e, int panel) {
     std::string s;
     const size_t S = e.prob.size();
     for (size_t i = 0; i < S; ++i) {
@@ -1645,7 +1655,8 @@ void debug_dump(const char* stage, const std::vector<PairEvidence>& evidence, co
       double sum = 0;
       while (j < S && e.prob[j] >= thr) sum += e.prob[j++];
       char buf[96];
-      std::snprintf(buf, sizeof buf, " [%.1f..%.1f m%.2f]", e.position_cm[i], e.position_cm[j - 1], sum / (j - i));
+      std::snprintf(buf, sizeof buf, " [%.1f..%.1f m%.2f]", file_cm(panel, e.position_cm[i]),
+                    file_cm(panel, e.position_cm[j - 1]), sum / (j - i));
       s += buf;
     }
     return s;
@@ -1653,8 +1664,8 @@ void debug_dump(const char* stage, const std::vector<PairEvidence>& evidence, co
   std::fprintf(stderr, "== %s\n", stage);
   for (const PairEvidence& e : evidence) {
     std::fprintf(stderr, "%s - %s p%.3f\n   a:%s\n", pattern.panels[e.panel_a].name.c_str(),
-                 pattern.panels[e.panel_b].name.c_str(), e.pair_probability, runs(e.a).c_str());
-    if (e.panel_a != e.panel_b) std::fprintf(stderr, "   b:%s\n", runs(e.b).c_str());
+                 pattern.panels[e.panel_b].name.c_str(), e.pair_probability, runs(e.a, e.panel_a).c_str());
+    if (e.panel_a != e.panel_b) std::fprintf(stderr, "   b:%s\n", runs(e.b, e.panel_b).c_str());
   }
 }
 
@@ -1665,7 +1676,16 @@ Prediction Predictor::predict_as_given(const Pattern& input, const OracleHints* 
   raster::CanonOptions canon = seam_input_.canon;
   canon.resample_spacing_cm = 0;
   std::vector<double> offset;
-  Prediction out = predict_loops_as_given(raster::with_canonical_starts(input, &offset, canon), oracle, redrawn);
+  const std::vector<double>* outer = t_debug_offsets;
+  t_debug_offsets = &offset;
+  Prediction out;
+  try {
+    out = predict_loops_as_given(raster::with_canonical_starts(input, &offset, canon), oracle, redrawn);
+  } catch (...) {
+    t_debug_offsets = outer;
+    throw;
+  }
+  t_debug_offsets = outer;
   for (Seam& s : out.seams)
     for (auto [panel, side] : {std::make_pair(s.panel_a, &s.a), std::make_pair(s.panel_b, &s.b)}) {
       const double shift = offset.at(static_cast<size_t>(panel));
