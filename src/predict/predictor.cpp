@@ -1636,6 +1636,13 @@ namespace {
 // starts), so that debug_dump prints the file's positions; null: they are the file's.
 thread_local const std::vector<double>* t_debug_offsets = nullptr;
 
+// Sets t_debug_offsets for one scope.
+struct DebugOffsetsScope {
+  const std::vector<double>* outer = t_debug_offsets;
+  explicit DebugOffsetsScope(const std::vector<double>* offsets) { t_debug_offsets = offsets; }
+  ~DebugOffsetsScope() { t_debug_offsets = outer; }
+};
+
 // With SEAMNET_DEBUG_EVIDENCE set, prints every candidate pair's runs of samples at or above the map
 // threshold (positions in cm along each stored loop of the file, mean map value; a run across the
 // file's vertex 0 reads [a..b] with b < a) to stderr: a diagnosis aid.
@@ -1676,20 +1683,17 @@ Prediction Predictor::predict_as_given(const Pattern& input, const OracleHints* 
   raster::CanonOptions canon = seam_input_.canon;
   canon.resample_spacing_cm = 0;
   std::vector<double> offset;
-  const std::vector<double>* outer = t_debug_offsets;
-  t_debug_offsets = &offset;
+  const Pattern started = raster::with_canonical_starts(input, &offset, canon);
   Prediction out;
-  try {
-    out = predict_loops_as_given(raster::with_canonical_starts(input, &offset, canon), oracle, redrawn);
-  } catch (...) {
-    t_debug_offsets = outer;
-    throw;
+  {
+    const DebugOffsetsScope debug(&offset);
+    out = predict_loops_as_given(started, oracle, redrawn);
   }
-  t_debug_offsets = outer;
+  const std::vector<Boundary> loops = make_boundaries(input);
   for (Seam& s : out.seams)
     for (auto [panel, side] : {std::make_pair(s.panel_a, &s.a), std::make_pair(s.panel_b, &s.b)}) {
-      const double shift = offset.at(static_cast<size_t>(panel));
-      if (shift != 0) side->start_cm = Boundary(input.panels[static_cast<size_t>(panel)]).wrap(side->start_cm + shift);
+      const size_t i = static_cast<size_t>(panel);
+      if (offset.at(i) != 0) side->start_cm = loops[i].wrap(side->start_cm + offset[i]);
     }
   return out;
 }

@@ -628,7 +628,6 @@ Pattern with_canonical_starts(const Pattern& pattern, std::vector<double>* offse
   return out;
 }
 
-
 Pattern with_split_vertices_merged(const Pattern& pattern, const CanonOptions& options) {
   Pattern out = pattern;
   for (Panel& panel : out.panels) {
