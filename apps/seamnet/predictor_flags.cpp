@@ -57,6 +57,10 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-raise-tubes", f.no_raise_tubes,
                "leave a tube of two equal copies (a cuff's halves) with stage 1's share of the copy's belief instead of "
                "the probability that the copy has any tube partner (ablation)");
+  cmd.add_flag("--no-twin-candidates", f.no_twin_candidates,
+               "GarmentCode JSON: keep stage 1's candidate pairs only, instead of also reading the pair with each "
+               "oppositely drawn twin of a candidate's partner, to take its place where it wins their twin claim "
+               "(ablation)");
   cmd.add_flag("--no-tubes", f.no_tubes,
                "GarmentCode JSON: let a copy's claim beat an oppositely drawn twin's as any same-direction claim does, "
                "instead of joining a tube's front and back halves (ablation)");
@@ -124,6 +128,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.drop_disagreeing_cm = f.drop_disagreeing_cm;
   po.uncross_seams = !f.no_uncross;
   po.raise_tube_pairs = !f.no_raise_tubes;
+  po.twin_candidates = !f.no_twin_candidates;
   po.canonical_starts = !f.no_canonical_starts;
   po.collar_edge_probability = f.collar_edge_probability;
   if (f.no_rescale) po.rescale_factors.clear();

@@ -1083,6 +1083,80 @@ std::vector<std::vector<double>> edge_lengths(const std::vector<std::vector<doub
   return out;
 }
 
+TwinSources add_twin_candidates(std::vector<std::vector<double>>& pair_p, double threshold,
+                                const std::vector<double>& perimeter_cm, const std::vector<double>& area_cm2,
+                                const std::vector<bool>& clockwise, const std::vector<int>& labels, double tolerance) {
+  const int n = static_cast<int>(pair_p.size());
+  SEAMNET_CHECK(perimeter_cm.size() == pair_p.size() && area_cm2.size() == pair_p.size() &&
+                    clockwise.size() == pair_p.size() && labels.size() == pair_p.size(),
+                "add_twin_candidates: per-panel inputs of different sizes");
+  auto near = [tolerance](double x, double y) { return std::abs(x - y) <= tolerance * std::max(std::abs(x), std::abs(y)); };
+  // Twins of one kind by stage 1's labels (a front and a back skirt, two sleeve halves).
+  auto kind = [](int label) {
+    static const int kKind[kNumLabels] = {0, 1, 2, 2, 3, 3, 4, 4, 5, 5, 5, 5};
+    return label >= 0 && label < kNumLabels ? kKind[label] : -1 - label;
+  };
+  std::vector<std::vector<int>> twins_of(static_cast<size_t>(n));
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      if (x != y && clockwise[static_cast<size_t>(x)] != clockwise[static_cast<size_t>(y)] &&
+          kind(labels[static_cast<size_t>(x)]) == kind(labels[static_cast<size_t>(y)]) &&
+          near(perimeter_cm[static_cast<size_t>(x)], perimeter_cm[static_cast<size_t>(y)]) &&
+          near(area_cm2[static_cast<size_t>(x)], area_cm2[static_cast<size_t>(y)]))
+        twins_of[static_cast<size_t>(x)].push_back(y);
+  auto is_twin = [&](int x, int y) {
+    const auto& t = twins_of[static_cast<size_t>(x)];
+    return std::find(t.begin(), t.end(), y) != t.end();
+  };
+  const std::vector<std::vector<double>> before = pair_p;
+  TwinSources sources;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      // Not a front–back pair of one kind of piece (a sleeve's halves): its twins are its own.
+      if (a == b || before[a][b] < threshold || is_twin(a, b)) continue;
+      for (int t : twins_of[static_cast<size_t>(b)]) {
+        if (t == a || is_twin(a, t) || before[a][t] >= threshold) continue;
+        pair_p[a][t] = std::max(pair_p[a][t], before[a][b]);
+        pair_p[t][a] = std::max(pair_p[t][a], before[a][b]);
+        auto& src = sources[{std::min(a, t), std::max(a, t)}];
+        const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
+        if (std::find(src.begin(), src.end(), key) == src.end()) src.push_back(key);
+      }
+    }
+  return sources;
+}
+
+int take_twin_places(std::vector<PairEvidence>& evidence, std::vector<PairEvidence> added, const TwinSources& sources,
+                     const std::function<void(std::vector<PairEvidence>&)>& resolve) {
+  int count = 0;
+  for (PairEvidence& t : added) {
+    const auto found = sources.find({t.panel_a, t.panel_b});
+    if (found == sources.end()) continue;
+    for (const auto& src : found->second) {
+      const auto it = std::find_if(evidence.begin(), evidence.end(), [&](const PairEvidence& e) {
+        return e.panel_a == src.first && e.panel_b == src.second;
+      });
+      if (it == evidence.end()) continue;
+      // Only a claim about as strong as the pair's own can take its place.
+      const int shared = it->panel_a == t.panel_a || it->panel_a == t.panel_b ? it->panel_a : it->panel_b;
+      auto on = [shared](const PairEvidence& e) {
+        size_t c = 0;
+        for (float v : (e.panel_a == shared ? e.a : e.b).prob) c += v >= 0.5f;
+        return c;
+      };
+      if (2 * on(t) < on(*it)) continue;
+      std::vector<PairEvidence> duel = {*it, t};
+      resolve(duel);
+      if (duel.size() == 1 && duel[0].panel_a == t.panel_a && duel[0].panel_b == t.panel_b) {
+        *it = std::move(t);
+        ++count;
+        break;
+      }
+    }
+  }
+  return count;
+}
+
 int believe_collars_by_edge_length(std::vector<PairEvidence>& evidence, const std::vector<int>& labels,
                                    const std::vector<std::vector<double>>& edge_lengths, double probability,
                                    double min_cm, double tolerance_cm) {
@@ -1774,6 +1848,19 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
         pair_p[b][a] = std::max(pair_p[b][a], 1.0 - none);
       }
   }
+  // With twin_candidates: which candidate pairs made each pair a candidate as their twin's.
+  TwinSources twin_sources;
+  if (options_.twin_candidates && loops) {
+    std::vector<double> perimeter, area;
+    std::vector<bool> clockwise;
+    for (const auto& panel : in1.panels) {
+      perimeter.push_back(panel.raster.descriptors.perimeter_cm);
+      area.push_back(panel.raster.descriptors.area_cm2);
+    }
+    for (const Panel& panel : pattern.panels) clockwise.push_back(panel.signed_area() < 0);
+    twin_sources = add_twin_candidates(pair_p, threshold_, perimeter, area, clockwise, out.labels,
+                                       options_.twins.loop_tolerance);
+  }
   auto plausible = [&](int a, int b) {
     return options_.min_label_pair_plausibility <= 0 ||
            label_pair_plausibility(rows[static_cast<size_t>(a)], rows[static_cast<size_t>(b)]) >=
@@ -1820,7 +1907,23 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
         label_probs[i][oracle->labels[i]] = 1.0f;
       }
   }
-  const torch::Tensor maps = seam_->predict(images2, desc2, label_probs, boundary, pt).contiguous();
+  torch::Tensor maps = seam_->predict(images2, desc2, label_probs, boundary, pt).contiguous();
+  if (!twin_sources.empty()) {
+    // Stage 2's graph attention sees the candidate graph: the pairs stage 1 chose keep the maps
+    // they have without the twins' pairs; only those take the maps of the larger graph.
+    std::vector<int64_t> base;
+    for (size_t k = 0; k < ordered.size(); ++k) {
+      const auto [a, b] = ordered[k];
+      if (!twin_sources.count({std::min(a, b), std::max(a, b)})) base.push_back(static_cast<int64_t>(k));
+    }
+    if (!base.empty() && base.size() < ordered.size()) {
+      const torch::Tensor idx = torch::tensor(base, torch::kInt64);
+      const torch::Tensor base_maps = seam_->predict(images2, desc2, label_probs, boundary, pt.index_select(0, idx));
+      maps = maps.clone();
+      maps.index_copy_(0, idx, base_maps);
+      maps = maps.contiguous();
+    }
+  }
   const int64_t plane = maps.size(1) * maps.size(2);
   const float* mp = maps.data_ptr<float>();
   torch::Tensor maps_m;
@@ -1856,6 +1959,15 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     evidence.push_back(std::move(e));
   }
   debug_dump("raw", evidence, pattern, options_.reconstruct.threshold);
+  // Pairs that are candidates only as twins wait aside: each meets only the pair that made it, in
+  // the twins' claims below.
+  std::vector<PairEvidence> twin_added;
+  if (!twin_sources.empty()) {
+    std::vector<PairEvidence> base;
+    for (PairEvidence& e : evidence)
+      (twin_sources.count({e.panel_a, e.panel_b}) ? twin_added : base).push_back(std::move(e));
+    evidence = std::move(base);
+  }
   std::vector<bool> clockwise;
   if (loops && options_.copies_by_loop_direction)
     for (const Boundary& b : boundaries) clockwise.push_back(b.is_clockwise());
@@ -1895,9 +2007,12 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     }
     TwinOptions twins = options_.twins;
     twins.by_loop_direction &= loops;
-    resolve_twin_claims(evidence, perimeter, area, real_vertices(canon, options_.twins.vertex_turn_deg), pattern,
-                        boundaries, options_.reconstruct, twins,
-                        options_.tubes_by_loop_direction ? interchangeable : std::vector<int>());
+    const std::vector<std::vector<double>> vertices = real_vertices(canon, options_.twins.vertex_turn_deg);
+    const std::vector<int> copies = options_.tubes_by_loop_direction ? interchangeable : std::vector<int>();
+    resolve_twin_claims(evidence, perimeter, area, vertices, pattern, boundaries, options_.reconstruct, twins, copies);
+    take_twin_places(evidence, std::move(twin_added), twin_sources, [&](std::vector<PairEvidence>& duel) {
+      resolve_twin_claims(duel, perimeter, area, vertices, pattern, boundaries, options_.reconstruct, twins, copies);
+    });
   }
   if (options_.exclusive_samples && options_.consistent_rounds > 0)
     keep_consistent_per_sample(evidence, static_cast<int>(n), options_.reconstruct.threshold,

@@ -240,6 +240,10 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
     || { fail=$((fail + 1)); echo "FAIL predict-no-raise-tubes: output differs without identical panels"; }
   check predict-no-canonical-starts 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ncs.json" \
     --no-canonical-starts -j 1
+  check predict-no-twin-candidates 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ntc.json" \
+    --no-twin-candidates -j 1
+  [ -s "$TMP/pred_ntc.json" ] && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL predict-no-twin-candidates: no output"; }
   check predict-rescale-list 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_rs.json" --rescale 1.5,0.7 -j 1
   check predict-rescale-bad 105 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_rsb.json" --rescale 1.3,0 -j 1
   expect_absent predict-rescale-bad "$TMP/pred_rsb.json"

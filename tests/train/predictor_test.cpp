@@ -1013,6 +1013,72 @@ TEST(ResolveTwinClaims, TwinsDrawnFromOppositeFacesAreDecidedByLoopDirection) {
   EXPECT_EQ(longer.evidence[0].panel_b, 2);
 }
 
+TEST(AddTwinCandidates, TheOppositelyDrawnTwinOfAPartnerBecomesACandidate) {
+  // 0 front bodice (ccw), 1 front skirt (ccw), 2 back skirt (cw, the twin of 1), 3 back bodice (cw,
+  // the twin of 0), 4 a sleeve (cw) as large as the skirts: stage 1 sews the front bodice to the
+  // back skirt (0.95) and not to the front one (0.05).
+  using L = PanelLabel;
+  const std::vector<int> labels = {static_cast<int>(L::kFrontBodice), static_cast<int>(L::kFrontSkirt),
+                                   static_cast<int>(L::kBackSkirt), static_cast<int>(L::kBackBodice),
+                                   static_cast<int>(L::kLeftSleeve)};
+  const std::vector<double> perimeter = {150, 200, 190, 148, 195}, area = {1000, 1900, 1950, 1010, 1900};
+  const std::vector<bool> clockwise = {false, false, true, true, true};
+  std::vector<std::vector<double>> p(5, std::vector<double>(5, 0.05));
+  auto set = [&](int a, int b, double v) { p[a][b] = p[b][a] = v; };
+  set(0, 2, 0.95);  // front bodice – back skirt, read the wrong way round
+  set(1, 2, 0.9);   // the skirts' side seams: twins of each other, no twin pair made from them
+  const TwinSources src = add_twin_candidates(p, 0.25, perimeter, area, clockwise, labels, 0.25);
+  // (0, 1) from (0, 2) read from the bodice's side; nothing with the sleeve (another kind), nothing
+  // from (1, 2), whose panels are each other's twins.
+  ASSERT_EQ(src.size(), 2u);
+  ASSERT_EQ(src.count({0, 1}), 1u);
+  EXPECT_EQ(src.at({0, 1}), (std::vector<std::pair<int, int>>{{0, 2}}));
+  EXPECT_DOUBLE_EQ(p[0][1], 0.95);
+  EXPECT_DOUBLE_EQ(p[1][0], 0.95);
+  // The other made pair: (2, 3) from (0, 2) read from the skirt's side — 3 is the twin of 0.
+  ASSERT_EQ(src.count({2, 3}), 1u);
+  EXPECT_EQ(src.at({2, 3}), (std::vector<std::pair<int, int>>{{0, 2}}));
+  EXPECT_DOUBLE_EQ(p[0][4], 0.05);
+  EXPECT_DOUBLE_EQ(p[1][2], 0.9);  // candidates keep stage 1's belief
+  // A pair already a candidate is not made again.
+  std::vector<std::vector<double>> q(5, std::vector<double>(5, 0.05));
+  q[0][2] = q[2][0] = 0.95;
+  q[0][1] = q[1][0] = 0.3;
+  const TwinSources again = add_twin_candidates(q, 0.25, perimeter, area, clockwise, labels, 0.25);
+  EXPECT_EQ(again.count({0, 1}), 0u);
+  EXPECT_DOUBLE_EQ(q[0][1], 0.3);
+}
+
+TEST(TakeTwinPlaces, AMadePairReplacesItsSourceOnlyWhereItWinsAndIsAsStrong) {
+  // Panel 0 claimed by (0, 2) — stage 1's pair — and by the made pair (0, 1).
+  std::vector<PairEvidence> evidence = {{0, 2, reading({0.9f, 0.9f, 0.9f, 0.9f}), reading({0.9f, 0.9f}), 0.95},
+                                        {3, 4, reading({0.8f}), reading({0.8f}), 0.9}};
+  const TwinSources sources = {{{0, 1}, {{0, 2}}}};
+  const PairEvidence made{0, 1, reading({0.8f, 0.8f, 0.8f, 0.1f}), reading({0.8f, 0.8f}), 0.95};
+  auto keep_made = [](std::vector<PairEvidence>& duel) { duel.erase(duel.begin()); };
+  auto keep_source = [](std::vector<PairEvidence>& duel) { duel.pop_back(); };
+  auto keep_both = [](std::vector<PairEvidence>&) {};
+  for (auto& [resolve, replaced] : std::vector<std::pair<std::function<void(std::vector<PairEvidence>&)>, bool>>{
+           {keep_made, true}, {keep_source, false}, {keep_both, false}}) {
+    std::vector<PairEvidence> ev = evidence;
+    EXPECT_EQ(take_twin_places(ev, {made}, sources, resolve), replaced ? 1 : 0);
+    ASSERT_EQ(ev.size(), 2u);
+    EXPECT_EQ(ev[0].panel_b, replaced ? 1 : 2);
+    EXPECT_EQ(ev[1].panel_a, 3);
+  }
+  // A made pair with under half the source's samples on panel 0 does not even meet it.
+  const PairEvidence weak{0, 1, reading({0.8f, 0.1f, 0.1f, 0.1f}), reading({0.8f, 0.8f}), 0.95};
+  std::vector<PairEvidence> ev = evidence;
+  bool met = false;
+  EXPECT_EQ(take_twin_places(ev, {weak}, sources, [&](std::vector<PairEvidence>& duel) { met = true; keep_made(duel); }), 0);
+  EXPECT_FALSE(met);
+  EXPECT_EQ(ev[0].panel_b, 2);
+  // Without its source in the evidence, a made pair is dropped.
+  std::vector<PairEvidence> alone = {evidence[1]};
+  EXPECT_EQ(take_twin_places(alone, {made}, sources, keep_made), 0);
+  EXPECT_EQ(alone.size(), 1u);
+}
+
 // A tube: P, its copy Q1 (drawn the same way) and Q2 (the same outline drawn clockwise, a back half)
 // all claim each other's top edge. Among copies (one interchangeable group) the oppositely drawn
 // twin keeps P's claim; without the groups the same-direction rule gives it to the copy.

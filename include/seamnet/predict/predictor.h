@@ -19,6 +19,8 @@
 /// never reach the networks (build_garment_input enforces it).
 
 #include <array>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -250,6 +252,14 @@ struct PredictorOptions {
   /// no garment lower; strict 0.8392 → 0.8395 (gc-mean 0.8175 → 0.8162: tubes of copies the file
   /// names the other way round).
   bool raise_tube_pairs = true;
+  /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
+  /// twin t of b (add_twin_candidates), read by stage 2 in a second pass (the candidates' own maps
+  /// come from the graph without them); each such pair may only take its source's place, where it
+  /// wins their twin claim (take_twin_places) — a waistband's or a skirt's front and back that
+  /// stage 1 read the wrong way round. gcd val, anonymised: point F1 0.8392 → 0.8405, up to
+  /// interchangeable panels 0.9395 → 0.9409, success ~ 0.673 → 0.677, five garments higher, none
+  /// lower; gc-mean 0.8169 → 0.8176, ~ 0.9446 → 0.9454 (docs/RESULTS.md "Session 21").
+  bool twin_candidates = true;
   /// > 0: a candidate pair of a collar and a front or back bodice (stage 1's labels) with an edge
   /// of the same length (believe_collars_by_edge_length) is believed at least this much in
   /// reconstruction: GarmentCode sews a collar stand on its neckline length for length, and stage
@@ -488,6 +498,29 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
                            const std::vector<std::vector<double>>& connectivity = {}, int max_members = 0,
                            double link_probability = 0.5, const std::vector<bool>& clockwise = {},
                            bool raise_tubes = false);
+
+/// Per pair (a < b) made a candidate as a twin's pair: the candidate pairs (a < b) that made it.
+using TwinSources = std::map<std::pair<int, int>, std::vector<std::pair<int, int>>>;
+
+/// Stage 1 sometimes reads two twins the wrong way round with confidence (a front and a back
+/// circle skirt under a bodice, a waistband's front and back: p ≥ 0.95 for the swapped pairs, under
+/// the candidate threshold for the true ones), and twin claims can only decide between pairs that
+/// are both candidates. Twins here: panels of one kind by `labels` (collar, waistband, sleeve,
+/// bodice, skirt, pants), their perimeters and areas within `tolerance`, their loops running
+/// opposite ways (`clockwise`). For every pair (a, b) at or above `threshold` whose panels are not
+/// twins, and every twin t of b that is not a's twin, with (a, t) under the threshold: (a, t) gets
+/// pair_p[a][b] (both orders) and is returned with (a, b) as its source.
+TwinSources add_twin_candidates(std::vector<std::vector<double>>& pair_p, double threshold,
+                                const std::vector<double>& perimeter_cm, const std::vector<double>& area_cm2,
+                                const std::vector<bool>& clockwise, const std::vector<int>& labels, double tolerance);
+
+/// Each pair of `added` (the evidence of pairs add_twin_candidates made) meets the source pairs
+/// still in `evidence`, in order: where its claim on the panel the two share has at least half as
+/// many samples ≥ ½ as the source's, `resolve` is run on the two (resolve_twin_claims), and if only
+/// the added pair is left it takes the source's place. Added pairs that take no place are dropped.
+/// Returns the number of places taken.
+int take_twin_places(std::vector<PairEvidence>& evidence, std::vector<PairEvidence> added, const TwinSources& sources,
+                     const std::function<void(std::vector<PairEvidence>&)>& resolve);
 
 /// Per panel, the lengths of the stretches between consecutive `corners` (stored-loop positions,
 /// any order) around a loop of length loop_length[i]; none where a panel has no corner.
