@@ -1015,8 +1015,8 @@ TEST(ResolveTwinClaims, TwinsDrawnFromOppositeFacesAreDecidedByLoopDirection) {
 
 TEST(AddTwinCandidates, TheOppositelyDrawnTwinOfAPartnerBecomesACandidate) {
   // 0 front bodice (ccw), 1 front skirt (ccw), 2 back skirt (cw, the twin of 1), 3 back bodice (cw,
-  // the twin of 0), 4 a sleeve (cw) as large as the skirts: stage 1 sews the front bodice to the
-  // back skirt (0.95) and not to the front one (0.05).
+  // 0's twin if bodices had twins), 4 a sleeve (cw) as large as the skirts: stage 1 sews the front
+  // bodice to the back skirt (0.95) and not to the front one (0.05).
   using L = PanelLabel;
   const std::vector<int> labels = {static_cast<int>(L::kFrontBodice), static_cast<int>(L::kFrontSkirt),
                                    static_cast<int>(L::kBackSkirt), static_cast<int>(L::kBackBodice),
@@ -1028,16 +1028,15 @@ TEST(AddTwinCandidates, TheOppositelyDrawnTwinOfAPartnerBecomesACandidate) {
   set(0, 2, 0.95);  // front bodice – back skirt, read the wrong way round
   set(1, 2, 0.9);   // the skirts' side seams: twins of each other, no twin pair made from them
   const TwinSources src = add_twin_candidates(p, 0.25, perimeter, area, clockwise, labels, 0.25);
-  // (0, 1) from (0, 2) read from the bodice's side; nothing with the sleeve (another kind), nothing
-  // from (1, 2), whose panels are each other's twins.
-  ASSERT_EQ(src.size(), 2u);
+  // Only (0, 1), from (0, 2): nothing with the sleeve (another kind), nothing from (1, 2), whose
+  // panels are each other's twins, and no twin pair of the bodices ((2, 3) from (2, 0)): only
+  // skirts and waistbands have twins here.
+  ASSERT_EQ(src.size(), 1u);
   ASSERT_EQ(src.count({0, 1}), 1u);
   EXPECT_EQ(src.at({0, 1}), (std::vector<std::pair<int, int>>{{0, 2}}));
   EXPECT_DOUBLE_EQ(p[0][1], 0.95);
   EXPECT_DOUBLE_EQ(p[1][0], 0.95);
-  // The other made pair: (2, 3) from (0, 2) read from the skirt's side — 3 is the twin of 0.
-  ASSERT_EQ(src.count({2, 3}), 1u);
-  EXPECT_EQ(src.at({2, 3}), (std::vector<std::pair<int, int>>{{0, 2}}));
+  EXPECT_DOUBLE_EQ(p[2][3], 0.05);
   EXPECT_DOUBLE_EQ(p[0][4], 0.05);
   EXPECT_DOUBLE_EQ(p[1][2], 0.9);  // candidates keep stage 1's belief
   // A pair already a candidate is not made again.
