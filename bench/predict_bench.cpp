@@ -3,7 +3,8 @@
 // a dense worst case: near-identical panels make most pairs candidates; SEAMNET_BENCH_PATTERN picks a
 // real pattern). Items are panels. LibTorch threads: SEAMNET_BENCH_THREADS (default 1, as seamnet predict).
 // Models: SEAMNET_MODELS (default <source>/models); the benchmark is skipped when they are absent.
-// SEAMNET_BENCH_MAX_PARTNERS sets PredictorOptions::max_partners (default: the predictor's default).
+// SEAMNET_BENCH_MAX_PARTNERS sets PredictorOptions::max_partners (default: the predictor's default);
+// SEAMNET_BENCH_TWIN_CANDIDATES=0 turns PredictorOptions::twin_candidates off.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -43,6 +44,7 @@ void BM_Predict(benchmark::State& state) {
   o.topology_model = dir + "/topology.pt";
   o.seam_model = dir + "/seam.pt";
   if (const char* k = std::getenv("SEAMNET_BENCH_MAX_PARTNERS")) o.max_partners = std::atoi(k);
+  if (const char* k = std::getenv("SEAMNET_BENCH_TWIN_CANDIDATES")) o.twin_candidates = std::atoi(k) != 0;
   if (!std::filesystem::exists(o.topology_model) || !std::filesystem::exists(o.seam_model)) {
     state.SkipWithError(("no models in " + dir).c_str());
     return;
