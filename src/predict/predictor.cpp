@@ -1129,6 +1129,23 @@ TwinSources add_twin_candidates(std::vector<std::vector<double>>& pair_p, double
   return sources;
 }
 
+std::vector<int> twin_exchanges(const TwinSources& sources, int n) {
+  std::vector<int> partner(static_cast<size_t>(n), -1);
+  for (const auto& [made, from] : sources)
+    for (const auto& src : from) {
+      // made = {a, t}, src = {a, b}: the panel they share is a.
+      const int a = made.first == src.first || made.first == src.second ? made.first : made.second;
+      const int t = made.first == a ? made.second : made.first;
+      const int b = src.first == a ? src.second : src.first;
+      if (t < 0 || b < 0 || t >= n || b >= n || t == b) continue;
+      if (partner[static_cast<size_t>(t)] < 0 && partner[static_cast<size_t>(b)] < 0) {
+        partner[static_cast<size_t>(t)] = b;
+        partner[static_cast<size_t>(b)] = t;
+      }
+    }
+  return partner;
+}
+
 int take_twin_places(std::vector<PairEvidence>& evidence, std::vector<PairEvidence> added, const TwinSources& sources,
                      const std::function<void(std::vector<PairEvidence>&)>& resolve) {
   int count = 0;
@@ -1910,7 +1927,16 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
         label_probs[i][oracle->labels[i]] = 1.0f;
       }
   }
-  torch::Tensor maps = seam_->predict(images2, desc2, label_probs, boundary, pt).contiguous();
+  // The made pairs are read with their twins' labels exchanged: (a, t) stands for "t is what
+  // stage 1 took b for".
+  torch::Tensor full_labels = label_probs;
+  if (!twin_sources.empty()) {
+    const std::vector<int> partner = twin_exchanges(twin_sources, static_cast<int>(n));
+    full_labels = label_probs.clone();
+    for (int i = 0; i < n; ++i)
+      if (partner[static_cast<size_t>(i)] >= 0) full_labels[i] = label_probs[partner[static_cast<size_t>(i)]];
+  }
+  torch::Tensor maps = seam_->predict(images2, desc2, full_labels, boundary, pt).contiguous();
   if (!twin_sources.empty()) {
     // Stage 2's graph attention sees the candidate graph: the pairs stage 1 chose keep the maps
     // they have without the twins' pairs; only those take the maps of the larger graph.

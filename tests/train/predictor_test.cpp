@@ -1048,6 +1048,15 @@ TEST(AddTwinCandidates, TheOppositelyDrawnTwinOfAPartnerBecomesACandidate) {
   EXPECT_DOUBLE_EQ(q[0][1], 0.3);
 }
 
+TEST(TwinExchanges, EachMadePairExchangesItsTwinsLabelsOnce) {
+  // (0, 1) made from (0, 2): panels 1 and 2 exchange; (3, 1) made from (3, 4) would exchange 1
+  // with 4, but 1 is taken; (5, 6) from (6, 7): 5 and 7 exchange (the shared panel is 6).
+  const TwinSources sources = {{{0, 1}, {{0, 2}}}, {{1, 3}, {{3, 4}}}, {{5, 6}, {{6, 7}}}};
+  const std::vector<int> partner = twin_exchanges(sources, 8);
+  EXPECT_EQ(partner, (std::vector<int>{-1, 2, 1, -1, -1, 7, -1, 5}));
+  EXPECT_EQ(twin_exchanges({}, 3), (std::vector<int>{-1, -1, -1}));
+}
+
 TEST(TakeTwinPlaces, AMadePairReplacesItsSourceOnlyWhereItWinsAndIsAsStrong) {
   // Panel 0 claimed by (0, 2) — stage 1's pair — and by the made pair (0, 1).
   std::vector<PairEvidence> evidence = {{0, 2, reading({0.9f, 0.9f, 0.9f, 0.9f}), reading({0.9f, 0.9f}), 0.95},

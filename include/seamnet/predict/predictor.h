@@ -253,11 +253,12 @@ struct PredictorOptions {
   /// names the other way round).
   bool raise_tube_pairs = true;
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
-  /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass (the
-  /// candidates' own maps come from the graph without them); each such pair may only take its
+  /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass with
+  /// the twins' labels exchanged (twin_exchanges; the candidates' own maps come from the graph
+  /// without them); each such pair may only take its
   /// source's place, where it wins their twin claim (take_twin_places) — a waistband's or a skirt's
   /// front and back that stage 1 read the wrong way round. gcd val, anonymised: point F1 0.8392 →
-  /// 0.8405, up to interchangeable panels 0.9395 → 0.9409, success ~ 0.673 → 0.677, four garments
+  /// 0.8421, up to interchangeable panels 0.9395 → 0.9425, success ~ 0.673 → 0.685, six garments
   /// higher, none lower; gc-mean 0.8169 → 0.8179, ~ 0.9446 → 0.9457 (two higher, none lower);
   /// docs/RESULTS.md "Session 21".
   bool twin_candidates = true;
@@ -514,6 +515,11 @@ using TwinSources = std::map<std::pair<int, int>, std::vector<std::pair<int, int
 TwinSources add_twin_candidates(std::vector<std::vector<double>>& pair_p, double threshold,
                                 const std::vector<double>& perimeter_cm, const std::vector<double>& area_cm2,
                                 const std::vector<bool>& clockwise, const std::vector<int>& labels, double tolerance);
+
+/// Per panel (of n), the twin it exchanges labels with when stage 2 reads the made pairs (a made
+/// pair (a, t) from (a, b) stands for "t is what stage 1 took b for"), or −1; first come first
+/// served in `sources`' order, each panel exchanged with one twin at most.
+std::vector<int> twin_exchanges(const TwinSources& sources, int n);
 
 /// Each pair of `added` (the evidence of pairs add_twin_candidates made) meets the source pairs
 /// still in `evidence`, in order: where its claim on the panel the two share has at least half as
