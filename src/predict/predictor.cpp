@@ -1091,19 +1091,20 @@ TwinSources add_twin_candidates(std::vector<std::vector<double>>& pair_p, double
                     clockwise.size() == pair_p.size() && labels.size() == pair_p.size(),
                 "add_twin_candidates: per-panel inputs of different sizes");
   auto near = [tolerance](double x, double y) { return std::abs(x - y) <= tolerance * std::max(std::abs(x), std::abs(y)); };
-  // Twins of one kind by stage 1's labels (a front and a back skirt, a waistband's halves).
-  auto kind = [](int label) {
-    static const int kKind[kNumLabels] = {0, 1, 2, 2, 3, 3, 4, 4, 5, 5, 5, 5};
-    return label >= 0 && label < kNumLabels ? kKind[label] : -1 - label;
+  // Twins are two skirt panels (front or back) or two waistband panels by stage 1's labels: it
+  // reads torsos, trousers and sleeve halves by their cut, and twin pairs of those only cost
+  // stage-2 time. 0: neither.
+  auto kind = [&](int x) {
+    const int label = labels[static_cast<size_t>(x)];
+    if (label == static_cast<int>(PanelLabel::kWaistband)) return 1;
+    if (label == static_cast<int>(PanelLabel::kFrontSkirt) || label == static_cast<int>(PanelLabel::kBackSkirt)) return 2;
+    return 0;
   };
-  // Only skirts and waistbands: stage 1 reads torsos, trousers and sleeve halves by their cut, and
-  // twin pairs of those only cost stage-2 time.
-  auto band_or_skirt = [&](int x) { const int k = kind(labels[static_cast<size_t>(x)]); return k == 1 || k == 4; };
   std::vector<std::vector<int>> twins_of(static_cast<size_t>(n));
   for (int x = 0; x < n; ++x)
     for (int y = 0; y < n; ++y)
-      if (x != y && band_or_skirt(x) && clockwise[static_cast<size_t>(x)] != clockwise[static_cast<size_t>(y)] &&
-          kind(labels[static_cast<size_t>(x)]) == kind(labels[static_cast<size_t>(y)]) &&
+      if (x != y && kind(x) != 0 && kind(x) == kind(y) &&
+          clockwise[static_cast<size_t>(x)] != clockwise[static_cast<size_t>(y)] &&
           near(perimeter_cm[static_cast<size_t>(x)], perimeter_cm[static_cast<size_t>(y)]) &&
           near(area_cm2[static_cast<size_t>(x)], area_cm2[static_cast<size_t>(y)]))
         twins_of[static_cast<size_t>(x)].push_back(y);

@@ -255,12 +255,11 @@ struct PredictorOptions {
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
   /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass with
   /// the twins' labels exchanged (twin_exchanges; the candidates' own maps come from the graph
-  /// without them); each such pair may only take its
-  /// source's place, where it wins their twin claim (take_twin_places) — a waistband's or a skirt's
-  /// front and back that stage 1 read the wrong way round. gcd val, anonymised: point F1 0.8392 →
-  /// 0.8421, up to interchangeable panels 0.9395 → 0.9425, success ~ 0.673 → 0.685, six garments
-  /// higher, none lower; gc-mean 0.8169 → 0.8179, ~ 0.9446 → 0.9457 (two higher, none lower);
-  /// docs/RESULTS.md "Session 21".
+  /// without them); each such pair may only take its source's place, where it wins their twin
+  /// claim (take_twin_places) — a waistband's or a skirt's front and back that stage 1 read the
+  /// wrong way round. gcd val, anonymised: point F1 0.8392 → 0.8421, up to interchangeable panels
+  /// 0.9395 → 0.9425, success ~ 0.673 → 0.685, six garments higher, none lower; gc-mean 0.8169 →
+  /// 0.8179, ~ 0.9446 → 0.9457 (two higher, none lower); docs/RESULTS.md "Session 21".
   bool twin_candidates = true;
   /// > 0: a candidate pair of a collar and a front or back bodice (stage 1's labels) with an edge
   /// of the same length (believe_collars_by_edge_length) is believed at least this much in
@@ -509,9 +508,10 @@ using TwinSources = std::map<std::pair<int, int>, std::vector<std::pair<int, int
 /// the candidate threshold for the true ones), and twin claims can only decide between pairs that
 /// are both candidates. Twins here: two skirt or two waistband panels by `labels` (stage 1 reads
 /// torsos, trousers and sleeve halves by their cut; their twins' pairs only cost stage-2 time),
-/// their perimeters and areas within `tolerance`, their loops running opposite ways (`clockwise`). For every pair (a, b) at or above `threshold` whose panels are not
-/// twins, and every twin t of b that is not a's twin, with (a, t) under the threshold: (a, t) gets
-/// pair_p[a][b] (both orders) and is returned with (a, b) as its source.
+/// their perimeters and areas within `tolerance`, their loops running opposite ways (`clockwise`).
+/// For every pair (a, b) at or above `threshold` whose panels are not twins, and every twin t of b
+/// that is not a's twin, with (a, t) under the threshold: (a, t) gets pair_p[a][b] (both orders)
+/// and is returned with (a, b) as its source.
 TwinSources add_twin_candidates(std::vector<std::vector<double>>& pair_p, double threshold,
                                 const std::vector<double>& perimeter_cm, const std::vector<double>& area_cm2,
                                 const std::vector<bool>& clockwise, const std::vector<int>& labels, double tolerance);
