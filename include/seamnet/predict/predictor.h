@@ -253,13 +253,14 @@ struct PredictorOptions {
   /// names the other way round).
   bool raise_tube_pairs = true;
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
-  /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass with
-  /// the twins' labels exchanged (twin_exchanges; the candidates' own maps come from the graph
-  /// without them); each such pair may only take its source's place, where it wins their twin
-  /// claim (take_twin_places) — a waistband's or a skirt's front and back that stage 1 read the
-  /// wrong way round. gcd val, anonymised: point F1 0.8392 → 0.8421, up to interchangeable panels
-  /// 0.9395 → 0.9425, success ~ 0.673 → 0.685, six garments higher, none lower; gc-mean 0.8169 →
-  /// 0.8179, ~ 0.9446 → 0.9457 (two higher, none lower); docs/RESULTS.md "Session 21".
+  /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass, a
+  /// small graph of the made pairs and their sources, with the twins' labels exchanged
+  /// (twin_exchanges; the candidates' own maps come from the graph without them); each such pair
+  /// may only take its source's place, where it wins their twin claim (take_twin_places) — a
+  /// waistband's or a skirt's front and back that stage 1 read the wrong way round. gcd val,
+  /// anonymised: point F1 0.8392 → 0.8422, up to interchangeable panels 0.9395 → 0.9425, success ~
+  /// 0.673 → 0.685, six garments higher, none lower; gc-mean 0.8169 → 0.8178, ~ 0.9446 → 0.9454
+  /// (one higher, none lower); docs/RESULTS.md "Session 21".
   bool twin_candidates = true;
   /// > 0: a candidate pair of a collar and a front or back bodice (stage 1's labels) with an edge
   /// of the same length (believe_collars_by_edge_length) is believed at least this much in
