@@ -1928,43 +1928,40 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
         label_probs[i][oracle->labels[i]] = 1.0f;
       }
   }
-  // The made pairs are read with their twins' labels exchanged: (a, t) stands for "t is what
-  // stage 1 took b for".
-  torch::Tensor twin_labels = label_probs;
-  if (!twin_sources.empty()) {
-    const std::vector<int> partner = twin_exchanges(twin_sources, static_cast<int>(n));
-    twin_labels = label_probs.clone();
-    for (int i = 0; i < n; ++i)
-      if (partner[static_cast<size_t>(i)] >= 0) twin_labels[i] = label_probs[partner[static_cast<size_t>(i)]];
-  }
   torch::Tensor maps;
   if (twin_sources.empty()) {
     maps = seam_->predict(images2, desc2, label_probs, boundary, pt).contiguous();
   } else {
     // Stage 2's graph attention sees the candidate graph: the pairs stage 1 chose are read on their
     // own graph, as without the twins' pairs; the made pairs in a second, small graph of them and
-    // the pairs that made them, with the twins' labels exchanged.
+    // the pairs that made them, with the twins' labels exchanged — (a, t) stands for "t is what
+    // stage 1 took b for".
+    const std::vector<int> partner = twin_exchanges(twin_sources, static_cast<int>(n));
+    torch::Tensor twin_labels = label_probs.clone();
+    for (int i = 0; i < n; ++i)
+      if (partner[static_cast<size_t>(i)] >= 0) twin_labels[i] = label_probs[partner[static_cast<size_t>(i)]];
     std::set<std::pair<int, int>> sources;
     for (const auto& [made, from] : twin_sources) sources.insert(from.begin(), from.end());
-    std::vector<int64_t> base, second, made;
+    std::vector<int64_t> base, second, made_at, made_in_second;  // rows of `ordered`; rows of `second`
     for (size_t k = 0; k < ordered.size(); ++k) {
       const auto [a, b] = ordered[k];
       const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
       const bool is_made = twin_sources.count(key) > 0;
       if (!is_made) base.push_back(static_cast<int64_t>(k));
-      if (is_made || sources.count(key)) second.push_back(static_cast<int64_t>(k));
-      if (is_made) made.push_back(static_cast<int64_t>(second.size() - 1));
+      if (!is_made && !sources.count(key)) continue;
+      if (is_made) {
+        made_at.push_back(static_cast<int64_t>(k));
+        made_in_second.push_back(static_cast<int64_t>(second.size()));
+      }
+      second.push_back(static_cast<int64_t>(k));
     }
-    const torch::Tensor base_maps =
-        seam_->predict(images2, desc2, label_probs, boundary, pt.index_select(0, torch::tensor(base, torch::kInt64)));
+    auto rows = [](const std::vector<int64_t>& v) { return torch::tensor(v, torch::kInt64); };
+    const torch::Tensor base_maps = seam_->predict(images2, desc2, label_probs, boundary, pt.index_select(0, rows(base)));
     const torch::Tensor second_maps =
-        seam_->predict(images2, desc2, twin_labels, boundary, pt.index_select(0, torch::tensor(second, torch::kInt64)));
-    std::vector<int64_t> made_rows;
-    for (int64_t m : made) made_rows.push_back(second[static_cast<size_t>(m)]);
+        seam_->predict(images2, desc2, twin_labels, boundary, pt.index_select(0, rows(second)));
     maps = torch::zeros({static_cast<int64_t>(ordered.size()), base_maps.size(1), base_maps.size(2)}, base_maps.options());
-    maps.index_copy_(0, torch::tensor(base, torch::kInt64), base_maps);
-    maps.index_copy_(0, torch::tensor(made_rows, torch::kInt64),
-                     second_maps.index_select(0, torch::tensor(made, torch::kInt64)));
+    maps.index_copy_(0, rows(base), base_maps);
+    maps.index_copy_(0, rows(made_at), second_maps.index_select(0, rows(made_in_second)));
     maps = maps.contiguous();
   }
   const int64_t plane = maps.size(1) * maps.size(2);
