@@ -51,6 +51,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                  "much in reconstruction (0: as stage 1 says)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd.add_flag("--no-sides-apart", f.no_sides_apart,
+               "leave seams that join a left piece's twin to a right piece's as reconstructed instead of moving one end "
+               "onto its panel's mirror twin (ablation)");
   cmd.add_flag("--no-canonical-starts", f.no_canonical_starts,
                "read every loop from the vertex the file starts it at instead of from its highest corner (the "
                "result then depends on where the file starts each loop; ablation)");
@@ -129,6 +132,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.uncross_seams = !f.no_uncross;
   po.raise_tube_pairs = !f.no_raise_tubes;
   po.twin_candidates = !f.no_twin_candidates;
+  po.sides_apart = !f.no_sides_apart;
   po.canonical_starts = !f.no_canonical_starts;
   po.collar_edge_probability = f.collar_edge_probability;
   if (f.no_rescale) po.rescale_factors.clear();

@@ -21,6 +21,7 @@ struct PredictorFlags {
   bool no_uncross = false;
   bool no_raise_tubes = false;
   bool no_twin_candidates = false;
+  bool no_sides_apart = false;
   bool no_canonical_starts = false;
   double collar_edge_probability = PredictorOptions().collar_edge_probability;
   double drop_disagreeing_cm = PredictorOptions().drop_disagreeing_cm;

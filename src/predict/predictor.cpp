@@ -14,6 +14,7 @@
 
 #include "seamnet/core/error.h"
 #include "seamnet/pattern/labels.h"
+#include "seamnet/reconstruct/sides.h"
 #include "seamnet/reconstruct/matcher.h"
 #include "seamnet/reconstruct/stitch_writer.h"
 #include "seamnet/seams/seam.h"
@@ -2062,6 +2063,9 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   debug_dump("exclusive", evidence, pattern, options_.reconstruct.threshold);
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
   int added = 0;
+  if (options_.sides_apart)
+    added += keep_sides_apart(rec.seams, mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry),
+                              boundaries, interchangeable);
   if (loops && options_.ring_tails) {
     std::vector<bool> torso(static_cast<size_t>(n)), sleeve(static_cast<size_t>(n));
     for (size_t i = 0; i < static_cast<size_t>(n); ++i) {

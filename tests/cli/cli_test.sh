@@ -244,6 +244,10 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
     --no-twin-candidates -j 1
   [ -s "$TMP/pred_ntc.json" ] && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-twin-candidates: no output"; }
+  check predict-no-sides-apart 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nsa.json" \
+    --no-sides-apart -j 1
+  [ -s "$TMP/pred_nsa.json" ] && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL predict-no-sides-apart: no output"; }
   check predict-rescale-list 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_rs.json" --rescale 1.5,0.7 -j 1
   check predict-rescale-bad 105 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_rsb.json" --rescale 1.3,0 -j 1
   expect_absent predict-rescale-bad "$TMP/pred_rsb.json"

@@ -245,6 +245,12 @@ struct PredictorOptions {
   /// TwinOptions::by_loop_direction. gcd val, anonymised, on top of it: point F1 0.7956 → 0.8159,
   /// up to interchangeable panels 0.8769 → 0.9040.
   bool copies_by_loop_direction = true;
+  /// Seams between pieces of two different pairs of mirror twins (or of two copies) that join the
+  /// garment's left to its right get one end moved onto its panel's twin (keep_sides_apart,
+  /// reconstruct/sides.h): the twins' sides are chosen to agree with the most seam length. gcd val,
+  /// anonymised: point F1 0.8422 → 0.8448, up to interchangeable panels 0.9425 → 0.9458, success ~
+  /// 0.685 → 0.704; gc-mean 0.8178 → 0.8211, ~ 0.9454 → 0.9506 (docs/RESULTS.md "Session 22").
+  bool sides_apart = true;
   /// A pair of copies kept as a tube takes the probability that the copy is sewn to any of its
   /// copies, 1 − Π(1 − p), instead of stage 1's share of it (four equal cuffs: 0.54 per pair, the
   /// seam under the confidence cut); see assign_interchangeable's `raise_tubes` for when. gcd val,
