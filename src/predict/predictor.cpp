@@ -2065,7 +2065,7 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   int added = 0;
   if (options_.sides_apart)
     added += keep_sides_apart(rec.seams, mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry),
-                              boundaries, interchangeable);
+                              boundaries, loops ? interchangeable : std::vector<int>());
   if (loops && options_.ring_tails) {
     std::vector<bool> torso(static_cast<size_t>(n)), sleeve(static_cast<size_t>(n));
     for (size_t i = 0; i < static_cast<size_t>(n); ++i) {

@@ -61,13 +61,15 @@ int keep_sides_apart(std::vector<Seam>& seams, const std::vector<MirrorImage>& i
     };
     for (const auto& [g, m] : members) {
       if (m.size() != 2 || twin[m[0]] >= 0 || twin[m[1]] >= 0) continue;
+      // Copies drawn opposite ways are a front and a back (GarmentCode), not a left and a right.
+      if (boundaries[m[0]].is_clockwise() != boundaries[m[1]].is_clockwise()) continue;
       link(m[0], m[1]);
       for (int k = 0; k < 2; ++k) {
         const size_t from = m[static_cast<size_t>(k)], to = m[static_cast<size_t>(1 - k)];
         reflect[from] = false;
         how[from].panel = static_cast<int>(to);
         how[from].shift = corner(to) - corner(from);
-        how[from].flips = boundaries[from].is_clockwise() != boundaries[to].is_clockwise();
+        how[from].flips = false;  // a translation keeps the direction, and both loops run one way
       }
     }
   }

@@ -109,6 +109,14 @@ TEST(KeepSidesApart, TwoCopiesWithoutMirrorTwinsAreTwinsByTranslation) {
   EXPECT_EQ(seams[1].panel_b, 5);
   EXPECT_NEAR(seams[1].b.start_cm, 12.0, 0.05);
   EXPECT_NEAR(seams[1].b.length_cm, 3.6, 0.05);
+  EXPECT_TRUE(seams[1].reversed);  // a translation keeps the seam's sense
+
+  // A copy drawn the other way round is a front and a back (GarmentCode), not a left and a right.
+  Pattern q = p;
+  q.panels[5] = polygon("collar_b", {{50, 4}, {60, 3}, {62, 0}, {50, 0}});
+  const auto bq = make_boundaries(q);
+  std::vector<Seam> sq{seam(0, 30, 20, 4, 0, 12), seam(1, 30, 10, 4, 12, 3.6)};
+  EXPECT_EQ(keep_sides_apart(sq, images, bq, copies), 0);
 }
 
 }  // namespace

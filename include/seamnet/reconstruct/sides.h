@@ -19,8 +19,10 @@
 /// 10 %) and has less of it sewn by the other seams; none where both images have more than
 /// `max_overlap` sewn. Seams within a pair, self seams and seams with panels without a twin do
 /// not take part. `copies` (optional; per panel, raster::interchangeable_panels groups): two copies
-/// of a piece (and no third) that have no mirror twins are twins too, the translation taking one
-/// onto the other (a collar's two back halves drawn alike). Returns the number of seams moved (call classify_seams after).
+/// of a piece (and no third) that have no mirror twins and whose loops run the same way are twins
+/// too, the translation taking one onto the other (a collar's two back halves drawn alike;
+/// GarmentCode draws a front and a back copy opposite ways, and those are no left and right).
+/// Returns the number of seams moved (call classify_seams after).
 
 #include <vector>
 
