@@ -4,7 +4,8 @@
 // real pattern). Items are panels. LibTorch threads: SEAMNET_BENCH_THREADS (default 1, as seamnet predict).
 // Models: SEAMNET_MODELS (default <source>/models); the benchmark is skipped when they are absent.
 // SEAMNET_BENCH_MAX_PARTNERS sets PredictorOptions::max_partners (default: the predictor's default);
-// SEAMNET_BENCH_TWIN_CANDIDATES=0 turns PredictorOptions::twin_candidates off.
+// SEAMNET_BENCH_TWIN_CANDIDATES=0 turns PredictorOptions::twin_candidates off, SEAMNET_BENCH_SIDES_APART=0
+// PredictorOptions::sides_apart.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -45,6 +46,7 @@ void BM_Predict(benchmark::State& state) {
   o.seam_model = dir + "/seam.pt";
   if (const char* k = std::getenv("SEAMNET_BENCH_MAX_PARTNERS")) o.max_partners = std::atoi(k);
   if (const char* k = std::getenv("SEAMNET_BENCH_TWIN_CANDIDATES")) o.twin_candidates = std::atoi(k) != 0;
+  if (const char* k = std::getenv("SEAMNET_BENCH_SIDES_APART")) o.sides_apart = std::atoi(k) != 0;
   if (!std::filesystem::exists(o.topology_model) || !std::filesystem::exists(o.seam_model)) {
     state.SkipWithError(("no models in " + dir).c_str());
     return;
