@@ -14,8 +14,8 @@
 
 #include "seamnet/core/error.h"
 #include "seamnet/pattern/labels.h"
-#include "seamnet/reconstruct/sides.h"
 #include "seamnet/reconstruct/matcher.h"
+#include "seamnet/reconstruct/sides.h"
 #include "seamnet/reconstruct/stitch_writer.h"
 #include "seamnet/seams/seam.h"
 
@@ -2063,9 +2063,12 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   debug_dump("exclusive", evidence, pattern, options_.reconstruct.threshold);
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
   int added = 0;
+  // Each panel's mirror image (itself, its twin or none), for the sides and mirror completion.
+  const std::vector<MirrorImage> images = options_.sides_apart || options_.mirror_seams
+                                              ? mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry)
+                                              : std::vector<MirrorImage>();
   if (options_.sides_apart)
-    added += keep_sides_apart(rec.seams, mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry),
-                              boundaries, loops ? interchangeable : std::vector<int>());
+    added += keep_sides_apart(rec.seams, images, boundaries, loops ? interchangeable : std::vector<int>());
   if (loops && options_.ring_tails) {
     std::vector<bool> torso(static_cast<size_t>(n)), sleeve(static_cast<size_t>(n));
     for (size_t i = 0; i < static_cast<size_t>(n); ++i) {
@@ -2079,8 +2082,7 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     added += drop_disagreeing_seams(rec.seams, boundaries, options_.drop_disagreeing_cm, options_.directions);
   if (options_.close_junctions) added += close_junctions(rec.seams, boundaries, options_.junction_closure);
   if (options_.mirror_seams)
-    added += complete_by_symmetry(rec.seams, boundaries, mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry),
-                                  options_.symmetry);
+    added += complete_by_symmetry(rec.seams, boundaries, images, options_.symmetry);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);
   if (options_.uncross_seams) uncross_by_junctions(rec.seams, boundaries, options_.directions);
   if (options_.junction_directions) orient_by_junctions(rec.seams, boundaries, options_.directions, collars(out.labels));

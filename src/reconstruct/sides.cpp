@@ -20,6 +20,15 @@ struct Link {
   double weight;
 };
 
+// How a panel's outline lies on its twin's: p ↦ (2·axis_x − p.x, p.y) + shift (a mirror twin) or
+// p ↦ p + shift (a copy); `flips`: the image of a stretch runs backwards on the twin.
+struct TwinMap {
+  bool reflect = true;
+  double axis_x = 0;
+  Vec2 shift = Vec2::Zero();
+  bool flips = false;
+};
+
 }  // namespace
 
 int keep_sides_apart(std::vector<Seam>& seams, const std::vector<MirrorImage>& images,
@@ -29,11 +38,10 @@ int keep_sides_apart(std::vector<Seam>& seams, const std::vector<MirrorImage>& i
   SEAMNET_CHECK(boundaries.size() == n && (copies.empty() || copies.size() == n),
                 "keep_sides_apart: " << n << " mirror images for " << boundaries.size() << " boundaries and "
                                      << copies.size() << " copy groups");
-  // pair_of[p]: index of p's pair of twins (−1: none), index_in[p] ∈ {0, 1}; how[p] takes p's
+  // pair_of[p]: index of p's pair of twins (−1: none), index_in[p] ∈ {0, 1}; onto[p] takes p's
   // outline onto its twin's.
   std::vector<int> pair_of(n, -1), index_in(n, 0), twin(n, -1);
-  std::vector<MirrorImage> how(n);
-  std::vector<bool> reflect(n, true);
+  std::vector<TwinMap> onto(n);
   int pairs = 0;
   auto link = [&](size_t p, size_t q) {
     pair_of[p] = pair_of[q] = pairs++;
@@ -46,8 +54,7 @@ int keep_sides_apart(std::vector<Seam>& seams, const std::vector<MirrorImage>& i
     if (q < 0 || static_cast<size_t>(q) <= p || static_cast<size_t>(q) >= n || images[static_cast<size_t>(q)].panel != static_cast<int>(p))
       continue;
     link(p, static_cast<size_t>(q));
-    how[p] = images[p];
-    how[static_cast<size_t>(q)] = images[static_cast<size_t>(q)];
+    for (size_t i : {p, static_cast<size_t>(q)}) onto[i] = {true, images[i].axis_x, images[i].shift, images[i].flips};
   }
   // Two copies (and no third) without mirror twins: the translation takes one onto the other.
   if (!copies.empty()) {
@@ -64,13 +71,9 @@ int keep_sides_apart(std::vector<Seam>& seams, const std::vector<MirrorImage>& i
       // Copies drawn opposite ways are a front and a back (GarmentCode), not a left and a right.
       if (boundaries[m[0]].is_clockwise() != boundaries[m[1]].is_clockwise()) continue;
       link(m[0], m[1]);
-      for (int k = 0; k < 2; ++k) {
-        const size_t from = m[static_cast<size_t>(k)], to = m[static_cast<size_t>(1 - k)];
-        reflect[from] = false;
-        how[from].panel = static_cast<int>(to);
-        how[from].shift = corner(to) - corner(from);
-        how[from].flips = false;  // a translation keeps the direction, and both loops run one way
-      }
+      // A translation keeps the direction, and both loops run one way: the image runs forward.
+      onto[m[0]] = {false, 0.0, corner(m[1]) - corner(m[0]), false};
+      onto[m[1]] = {false, 0.0, corner(m[0]) - corner(m[1]), false};
     }
   }
   if (pairs < 2) return 0;
@@ -183,11 +186,11 @@ int keep_sides_apart(std::vector<Seam>& seams, const std::vector<MirrorImage>& i
   // Side x of panel i moved onto its twin (the reflection reverses its direction where the two
   // loops run the same way round, as in complete_by_symmetry).
   auto image_of = [&](const BoundaryInterval& x, size_t i) {
-    const MirrorImage& m = how[i];
-    const Boundary &b = boundaries[i], &to = boundaries[static_cast<size_t>(m.panel)];
+    const TwinMap& m = onto[i];
+    const Boundary &b = boundaries[i], &to = boundaries[static_cast<size_t>(twin[i])];
     auto map = [&](double s) {
       const Vec2 p = b.point_at(s);
-      return nearest_position(to, (reflect[i] ? Vec2(2 * m.axis_x - p.x(), p.y()) : p) + m.shift);
+      return nearest_position(to, (m.reflect ? Vec2(2 * m.axis_x - p.x(), p.y()) : p) + m.shift);
     };
     const double q0 = map(x.start_cm), q1 = map(x.start_cm + x.length_cm);
     return m.flips ? BoundaryInterval{q1, to.forward_distance(q1, q0)} : BoundaryInterval{q0, to.forward_distance(q0, q1)};
@@ -195,7 +198,7 @@ int keep_sides_apart(std::vector<Seam>& seams, const std::vector<MirrorImage>& i
   auto moved_end = [&](const Seam& s, bool end_a) {
     Seam t = s;
     const auto p = static_cast<size_t>(end_a ? s.panel_a : s.panel_b);
-    const bool flips = how[p].flips;
+    const bool flips = onto[p].flips;
     if (end_a) {
       t.panel_a = twin[p];
       t.a = image_of(s.a, p);
