@@ -187,13 +187,7 @@ int keep_sides_apart(std::vector<Seam>& seams, const std::vector<MirrorImage>& i
   // loops run the same way round, as in complete_by_symmetry).
   auto image_of = [&](const BoundaryInterval& x, size_t i) {
     const TwinMap& m = onto[i];
-    const Boundary &b = boundaries[i], &to = boundaries[static_cast<size_t>(twin[i])];
-    auto map = [&](double s) {
-      const Vec2 p = b.point_at(s);
-      return nearest_position(to, (m.reflect ? Vec2(2 * m.axis_x - p.x(), p.y()) : p) + m.shift);
-    };
-    const double q0 = map(x.start_cm), q1 = map(x.start_cm + x.length_cm);
-    return m.flips ? BoundaryInterval{q1, to.forward_distance(q1, q0)} : BoundaryInterval{q0, to.forward_distance(q0, q1)};
+    return side_image(x, boundaries[i], boundaries[static_cast<size_t>(twin[i])], m.axis_x, m.shift, m.reflect, m.flips);
   };
   auto moved_end = [&](const Seam& s, bool end_a) {
     Seam t = s;

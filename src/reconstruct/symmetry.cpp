@@ -94,6 +94,16 @@ std::vector<MirrorImage> mirror_images(const Pattern& pattern, const std::vector
   return out;
 }
 
+BoundaryInterval side_image(const BoundaryInterval& x, const Boundary& from, const Boundary& to, double axis_x,
+                            const Vec2& shift, bool reflect, bool flips) {
+  auto map = [&](double s) {
+    const Vec2 p = from.point_at(s);
+    return nearest_position(to, (reflect ? Vec2(2 * axis_x - p.x(), p.y()) : p) + shift);
+  };
+  const double q0 = map(x.start_cm), q1 = map(x.start_cm + x.length_cm);
+  return flips ? BoundaryInterval{q1, to.forward_distance(q1, q0)} : BoundaryInterval{q0, to.forward_distance(q0, q1)};
+}
+
 int complete_by_symmetry(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                          const std::vector<MirrorImage>& images, const SymmetryOptions& options) {
   auto sewn_share = [&](int panel, const BoundaryInterval& x) {
@@ -104,13 +114,7 @@ int complete_by_symmetry(std::vector<Seam>& seams, const std::vector<Boundary>& 
   // direction, so where both loops run the same way the image runs from the image of x's end.
   auto image_of = [&](const BoundaryInterval& x, size_t i) {
     const MirrorImage& m = images[i];
-    const Boundary &b = boundaries[i], &to = boundaries[static_cast<size_t>(m.panel)];
-    auto map = [&](double s) {
-      const Vec2 p = b.point_at(s);
-      return nearest_position(to, Vec2(2 * m.axis_x - p.x(), p.y()) + m.shift);
-    };
-    const double q0 = map(x.start_cm), q1 = map(x.start_cm + x.length_cm);
-    return m.flips ? BoundaryInterval{q1, to.forward_distance(q1, q0)} : BoundaryInterval{q0, to.forward_distance(q0, q1)};
+    return side_image(x, boundaries[i], boundaries[static_cast<size_t>(m.panel)], m.axis_x, m.shift, true, m.flips);
   };
   auto has_image = [&](int i) { return i >= 0 && static_cast<size_t>(i) < images.size() && images[i].panel >= 0; };
   const size_t original = seams.size();

@@ -64,6 +64,12 @@ struct MirrorImage {
 std::vector<MirrorImage> mirror_images(const Pattern& pattern, const std::vector<Boundary>& boundaries,
                                        const std::vector<bool>& lateral = {}, const SymmetryOptions& options = {});
 
+/// The image on `to` of side `x` of `from` under p ↦ (2·axis_x − p.x, p.y) + shift (`reflect`) or
+/// p ↦ p + shift: from the image of x's start to that of its end, or the other way round where
+/// `flips` (the image runs backwards on `to`).
+BoundaryInterval side_image(const BoundaryInterval& x, const Boundary& from, const Boundary& to, double axis_x,
+                            const Vec2& shift, bool reflect, bool flips);
+
 /// For every seam both of whose panels have a mirror image, the seam between the images of its
 /// two sides is appended when both images are free (SymmetryOptions::max_sewn_share), do not lie on
 /// the original sides (max_self_overlap: a waistband along a skirt's top, a seam along the centre
