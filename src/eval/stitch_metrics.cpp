@@ -250,8 +250,7 @@ std::vector<Seam> permute_seams(const std::vector<Seam>& seams, const std::vecto
       s.panel_a = perm[a];
       if (move_side(s.a, canonical[a], canonical[perm[a]])) {
         // A's start is now the old end: u_a ↦ 1 − u_a, and B is read from its other end.
-        for (auto& k : s.knots) k = {1.0 - k.first, 1.0 - k.second};
-        std::reverse(s.knots.begin(), s.knots.end());
+        s.knots = knots_from_a_end(s.knots);
         s.reversed = !s.reversed;
       }
     }

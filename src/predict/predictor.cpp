@@ -140,6 +140,16 @@ double mean_on_probability(const std::vector<float>& prob) {
   return n ? sum / n : 0.0;
 }
 
+// Per panel, the perimeter (cm) and area (cm²) of its raster descriptors.
+std::pair<std::vector<double>, std::vector<double>> perimeters_and_areas(const raster::GarmentInput& in) {
+  std::vector<double> perimeter, area;
+  for (const auto& panel : in.panels) {
+    perimeter.push_back(panel.raster.descriptors.perimeter_cm);
+    area.push_back(panel.raster.descriptors.area_cm2);
+  }
+  return {perimeter, area};
+}
+
 bool is_bodice(int label) {
   return label == static_cast<int>(PanelLabel::kFrontBodice) || label == static_cast<int>(PanelLabel::kBackBodice);
 }
@@ -1873,12 +1883,8 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   // With twin_candidates: which candidate pairs made each pair a candidate as their twin's.
   TwinSources twin_sources;
   if (options_.twin_candidates && loops) {
-    std::vector<double> perimeter, area;
+    const auto [perimeter, area] = perimeters_and_areas(in1);
     std::vector<bool> clockwise;
-    for (const auto& panel : in1.panels) {
-      perimeter.push_back(panel.raster.descriptors.perimeter_cm);
-      area.push_back(panel.raster.descriptors.area_cm2);
-    }
     for (const Panel& panel : pattern.panels) clockwise.push_back(panel.signed_area() < 0);
     twin_sources = add_twin_candidates(pair_p, threshold_, perimeter, area, clockwise, out.labels,
                                        options_.twins.loop_tolerance);
@@ -2041,11 +2047,10 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
                           options_.reconstruct.min_segment_cm, options_.ring_partner_max_ratio);
   }
   if (options_.resolve_twins) {
-    std::vector<double> perimeter, area;
-    for (const auto& panel : in2.panels) {
-      perimeter.push_back(panel.raster.descriptors.perimeter_cm);
-      area.push_back(panel.raster.descriptors.area_cm2);
-    }
+    // Not a structured binding: the resolver lambda below captures them (C++17 cannot).
+    const auto sizes = perimeters_and_areas(in2);
+    const std::vector<double>& perimeter = sizes.first;
+    const std::vector<double>& area = sizes.second;
     TwinOptions twins = options_.twins;
     twins.by_loop_direction &= loops;
     const std::vector<std::vector<double>> vertices = real_vertices(canon, options_.twins.vertex_turn_deg);

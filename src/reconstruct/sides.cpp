@@ -196,11 +196,7 @@ int keep_sides_apart(std::vector<Seam>& seams, const std::vector<MirrorImage>& i
     if (end_a) {
       t.panel_a = twin[p];
       t.a = image_of(s.a, p);
-      if (flips) {
-        // A's start is now the old end: u_a ↦ 1 − u_a, and B is read from its other end.
-        t.knots.clear();
-        for (auto it = s.knots.rbegin(); it != s.knots.rend(); ++it) t.knots.emplace_back(1 - it->first, 1 - it->second);
-      }
+      if (flips) t.knots = knots_from_a_end(s.knots);  // A's start is now the old end
     } else {
       t.panel_b = twin[p];
       t.b = image_of(s.b, p);

@@ -142,10 +142,7 @@ int complete_by_symmetry(std::vector<Seam>& seams, const std::vector<Boundary>& 
     if (sewn_share(m.panel_a, m.a) >= options.max_sewn_share || sewn_share(m.panel_b, m.b) >= options.max_sewn_share)
       continue;
     // Knots run in A's direction: they reverse when A's image does; B's sense follows from both.
-    if (ma.flips) {
-      m.knots.clear();
-      for (auto it = s.knots.rbegin(); it != s.knots.rend(); ++it) m.knots.emplace_back(1 - it->first, 1 - it->second);
-    }
+    if (ma.flips) m.knots = knots_from_a_end(s.knots);
     m.reversed = s.reversed != (ma.flips != mb.flips);
     m.stitches.clear();
     seams.push_back(std::move(m));

@@ -24,6 +24,12 @@ Seam flipped(const Seam& s) { return flip_sides(s); }
 
 }  // namespace
 
+std::vector<std::pair<double, double>> knots_from_a_end(const std::vector<std::pair<double, double>>& knots) {
+  std::vector<std::pair<double, double>> out;
+  for (auto it = knots.rbegin(); it != knots.rend(); ++it) out.emplace_back(1.0 - it->first, 1.0 - it->second);
+  return out;
+}
+
 Seam flip_sides(const Seam& s) {
   Seam f = s;
   std::swap(f.panel_a, f.panel_b);

@@ -66,6 +66,11 @@ std::vector<Seam> seams_from_stitches(const Pattern& pattern, const std::vector<
 void classify_seams(std::vector<Seam>& seams, const Pattern& pattern, const std::vector<Boundary>& boundaries,
                     const SeamOptions& options = {});
 
+/// The knots with side A read from its other end: (1 − u_a, 1 − u_b), in order of the new u_a —
+/// for a side moved onto a loop where its image runs backwards (B is then read from its other end
+/// too, and `reversed` flips).
+std::vector<std::pair<double, double>> knots_from_a_end(const std::vector<std::pair<double, double>>& knots);
+
 /// The same seam with the roles of A and B swapped (knots adjusted so the correspondence is equal).
 Seam flip_sides(const Seam& seam);
 
