@@ -14,6 +14,7 @@
 #include "seamnet/io/load.h"
 #include "seamnet/raster/canonical.h"
 #include "seamnet/pattern/halves.h"
+#include "seamnet/pattern/styles.h"
 #include "seamnet/reconstruct/stitch_writer.h"
 
 namespace seamnet::cli {
@@ -28,6 +29,8 @@ struct ConvertArgs {
   bool strict = false;
   bool join_halves = false;
   double cut = 0;
+  bool godets = false;
+  bool tiers = false;
   uint64_t seed = 1;
   int64_t anonymise = -1;
   bool merge_splits = false;
@@ -60,6 +63,22 @@ void run_convert(const ConvertArgs& a) {
     stitched.warnings = pattern.warnings;
     pattern = std::move(stitched);
   }
+  int styled = -1;
+  if (a.godets || a.tiers) {
+    StyledPattern st;
+    if (a.godets) {
+      GodetOptions go;
+      go.seed = a.seed;
+      st = add_godets(pattern, go);
+    } else {
+      TierOptions to;
+      to.seed = a.seed;
+      st = add_tiers(pattern, to);
+    }
+    styled = st.added;
+    st.pattern.warnings = pattern.warnings;
+    pattern = std::move(st.pattern);
+  }
   if (a.anonymise >= 0)
     pattern = anonymised(pattern, anonymise_seed_for_file(static_cast<uint64_t>(a.anonymise),
                                                           std::filesystem::path(a.input).filename().string()));
@@ -75,6 +94,8 @@ void run_convert(const ConvertArgs& a) {
               << (pattern.stitches.size() == 1 ? "" : "es");
     if (a.join_halves) std::cout << " (" << joined << " pair" << (joined == 1 ? "" : "s") << " of halves joined)";
     if (a.cut > 0) std::cout << " (" << cuts << " panel" << (cuts == 1 ? "" : "s") << " cut)";
+    if (styled >= 0)
+      std::cout << " (" << styled << (a.godets ? " godet insert" : " tier piece") << (styled == 1 ? "" : "s") << " added)";
     std::cout << "\n";
   }
 }
@@ -97,7 +118,13 @@ void register_convert(CLI::App& app) {
                   "Cut torso, skirt and trouser panels apart along a vertical seam, each with this probability, "
                   "as `dataset build --cuts` does for training; seams follow (after --join-halves)")
       ->check(CLI::Range(0.0, 1.0));
-  cmd->add_option("--seed", args->seed, "With --cut: which panels, and where")->capture_default_str();
+  cmd->add_flag("--godets", args->godets,
+                "Cut V notches into the skirts' hems and sew a triangular insert into each, as `dataset build "
+                "--godets` does for training (after --cut)");
+  cmd->add_flag("--tiers", args->tiers,
+                "Sew one or two tiers under the skirts' hems, as `dataset build --tiers` does for training")
+      ->excludes("--godets");
+  cmd->add_option("--seed", args->seed, "With --cut, --godets, --tiers: which panels, and where")->capture_default_str();
   cmd->add_option("--anonymise", args->anonymise,
                   "Write the pattern as `eval stitches --anonymise SEED` scores this file: panels shuffled, named "
                   "panel_0, panel_1, …, labels and placement removed (stitches kept)")

@@ -33,6 +33,8 @@ struct BuildArgs {
   bool joined = false;
   double join_probability = 1.0;
   double cut_probability = 0;
+  double godet_probability = 0;
+  double tier_probability = 0;
   raster::GarmentInputOptions options;
   bool quiet = false;
 };
@@ -75,6 +77,8 @@ void run_build(const BuildArgs& a) {
   o.joined_copies = a.joined;
   o.join_probability = a.join_probability;
   o.cut_probability = a.cut_probability;
+  o.godet_probability = a.godet_probability;
+  o.tier_probability = a.tier_probability;
   const auto t0 = std::chrono::steady_clock::now();
   if (!a.quiet) {
     o.progress = [t0](size_t done, size_t total) {
@@ -92,6 +96,8 @@ void run_build(const BuildArgs& a) {
   std::cout << "patterns " << sum.patterns;
   if (sum.joined) std::cout << " (" << sum.joined << " joined copies)";
   if (sum.cut) std::cout << " (" << sum.cut << " cut copies)";
+  if (sum.godets) std::cout << " (" << sum.godets << " copies with godets)";
+  if (sum.tiers) std::cout << " (" << sum.tiers << " copies with tiers)";
   std::cout << ", panels " << sum.panels << ", pairs " << sum.pairs
             << ", GT seam pairs " << sum.seam_pairs << ", failed " << sum.failures.size();
   if (sum.skipped) std::cout << ", not in split " << sum.skipped;
@@ -150,6 +156,14 @@ void register_dataset(CLI::App& app) {
   build->add_option("--cuts", b->cut_probability,
                     "Also a copy of every training garment with torso, skirt and trouser panels cut apart along a "
                     "vertical seam, each with this probability (side panels, princess lines)")
+      ->check(CLI::Range(0.0, 1.0));
+  build->add_option("--godets", b->godet_probability,
+                    "Also, with this probability, a copy of every training garment with skirts with godet inserts "
+                    "sewn into V cuts in the hems (a construction the corpus lacks)")
+      ->check(CLI::Range(0.0, 1.0));
+  build->add_option("--tiers", b->tier_probability,
+                    "Also, with this probability, a copy of every training garment with skirts with tiers sewn "
+                    "under the hems, gathered or not (a construction the corpus lacks)")
       ->check(CLI::Range(0.0, 1.0));
   add_raster_options(build, b->options);
   build->add_flag("-q,--quiet", b->quiet, "No progress bar or summary");

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <random>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -16,6 +17,7 @@
 #include "seamnet/core/file_util.h"
 #include "seamnet/io/load.h"
 #include "seamnet/pattern/halves.h"
+#include "seamnet/pattern/styles.h"
 
 namespace seamnet::raster {
 namespace {
@@ -646,17 +648,19 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
   const auto t0 = std::chrono::steady_clock::now();
   SEAMNET_CHECK(options.threads >= 1, "thread count must be at least 1");
   SEAMNET_CHECK(options.cut_probability >= 0 && options.cut_probability <= 1, "cut probability must lie in [0, 1]");
+  SEAMNET_CHECK(options.godet_probability >= 0 && options.godet_probability <= 1, "godet probability must lie in [0, 1]");
+  SEAMNET_CHECK(options.tier_probability >= 0 && options.tier_probability <= 1, "tier probability must lie in [0, 1]");
   SEAMNET_CHECK(options.augment_copies >= 0, "augmented copy count must be ≥ 0");
   SEAMNET_CHECK(options.augment_copies == 0 || options.input.augment.any(),
                 "augmented copies requested but no augmentation is switched on");
   std::filesystem::create_directories(out_dir);
   DatasetBuildSummary sum;
 
-  constexpr int kJoined = -1, kCut = -2;
+  constexpr int kJoined = -1, kCut = -2, kGodets = -3, kTiers = -4;
   struct Job {
     const CorpusEntry* entry;
     int file;
-    int copy;  // 0: the garment itself; k ≥ 1: augmented copy k; kJoined: halves joined; kCut: panels cut
+    int copy;  // 0: the garment itself; k ≥ 1: augmented copy k; kJoined, kCut, kGodets, kTiers: styled copies
   };
   std::vector<std::string> names;
   std::vector<Job> jobs;
@@ -664,6 +668,8 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
     for (int k = 0; k <= options.augment_copies; ++k) jobs.push_back({&e, 0, k});
     if (options.joined_copies) jobs.push_back({&e, 0, kJoined});
     if (options.cut_probability > 0) jobs.push_back({&e, 0, kCut});
+    if (options.godet_probability > 0) jobs.push_back({&e, 0, kGodets});
+    if (options.tier_probability > 0) jobs.push_back({&e, 0, kTiers});
   };
   if (split) {
     names = {"train", "val"};
@@ -696,7 +702,7 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
   struct Result {
     std::string bytes, error;
     size_t panels = 0, pairs = 0, seam_pairs = 0;
-    bool joined = false, cut = false;
+    bool joined = false, cut = false, godets = false, tiers = false;
   };
   auto run = [&](const Job& job, Result& res) {
     try {
@@ -732,6 +738,27 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
         given = true;
         id += "#cut";
         res.cut = true;
+      } else if (job.copy == kGodets || job.copy == kTiers) {
+        const bool godets = job.copy == kGodets;
+        std::mt19937_64 coin(mix_seed(garment_seed, godets ? 3 : 4));
+        if (std::uniform_real_distribution<double>(0.0, 1.0)(coin) >=
+            (godets ? options.godet_probability : options.tier_probability))
+          return;
+        const uint64_t style_seed = mix_seed(garment_seed, godets ? 5 : 6);
+        StyledPattern styled;
+        if (godets) {
+          GodetOptions go;
+          go.seed = style_seed;
+          styled = add_godets(p, go);
+        } else {
+          TierOptions to;
+          to.seed = style_seed;
+          styled = add_tiers(p, to);
+        }
+        if (styled.added == 0) return;  // no skirt to change: no copy
+        p = std::move(styled.pattern);
+        id += godets ? "#godets" : "#tiers";
+        (godets ? res.godets : res.tiers) = true;
       }
       const GarmentInput g = given ? build_garment_input(p, seams, o) : build_garment_input(p, o);
       CachedGarment c = encode_garment(g, id, job.entry->type);
@@ -768,6 +795,8 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
       if (r.bytes.empty()) continue;  // a joined or cut copy with nothing to join or cut
       if (r.joined) ++sum.joined;
       if (r.cut) ++sum.cut;
+      if (r.godets) ++sum.godets;
+      if (r.tiers) ++sum.tiers;
       writers[jobs[i].file]->append(r.bytes);
       ++sum.patterns;
       sum.panels += r.panels;

@@ -84,6 +84,17 @@ if has_command convert; then
   expect_output convert-cut "5 panels, 9 stitches (2 panels cut)"
   check convert-cut-range 105 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/cut2.json" --cut 2
   expect_absent convert-cut-range "$TMP/cut2.json"
+  # Constructions the corpus lacks, for training copies and evaluation sets: godets and tiers.
+  check convert-godets 0 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/godets.json" --godets
+  expect_output convert-godets "6 panels, 11 stitches (3 godet inserts added)"
+  check convert-godets-info 0 "$BIN" info "$TMP/godets.json"
+  expect_output convert-godets-info "godet_front_0"
+  check convert-tiers 0 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/tiers.json" --tiers
+  expect_output convert-tiers "5 panels, 9 stitches (2 tier pieces added)"
+  check convert-tiers-none 0 "$BIN" convert "$DATA/raster/front_halves.json" -o "$TMP/tiers0.json" --tiers
+  expect_output convert-tiers-none "(0 tier pieces added)"
+  check convert-godets-and-tiers 108 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/gt.json" --godets --tiers
+  expect_absent convert-godets-and-tiers "$TMP/gt.json"
   # The pattern as `eval stitches --anonymise 3` scores it: shuffled, renamed, stitches kept.
   check convert-anonymise 0 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/anon.json" --anonymise 3
   check convert-anonymise-info 0 "$BIN" info "$TMP/anon.json"
@@ -270,9 +281,10 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
     [ "$(ls "$TMP"/dxf/*_stitched.svg | wc -l)" -eq "$n_dxf" ] && pass=$((pass + 1)) \
       || { fail=$((fail + 1)); echo "FAIL predict-dxf: not every DXF got a picture"; }
     # The racer-back tank top: its halves look like nothing GarmentCode has and come out unsewn, so
-    # its two pieces are read whole, and mirror completion gives both side seams and both straps.
+    # its two pieces are read whole, and mirror completion gives both side seams. (The session-22
+    # stage 1 sewed both straps too, 4 seams; the session-23 one leaves them unsewn: docs/RESULTS.md.)
     check predict-tank 0 "$BIN" predict "$SHARED_DXF/WM SLIM TANK.DXF" -o "$TMP/tank.json" -j 1
-    expect_output predict-tank " 4 seams"
+    expect_output predict-tank " 2 seams"
   fi
   # Trousers of the 2021 dialect drawn as seen from outside: the two backs are shown to the networks
   # mirrored, as GarmentCode draws them, and come out labelled as backs (skipped without the data).

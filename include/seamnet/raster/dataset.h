@@ -175,6 +175,11 @@ struct DatasetBuildOptions {
   /// Also a copy of every training garment with torso, skirt and trouser panels cut apart along a
   /// new seam (cut_panels, pattern/halves.h; id "<id>#cut"), each with this probability; 0: none.
   double cut_probability = 0;
+  /// Also a copy of every training garment with skirt panels, with this probability, whose skirts
+  /// have godet inserts (add_godets, pattern/styles.h; id "<id>#godets"); 0: none.
+  double godet_probability = 0;
+  /// The same with tiers under the skirts (add_tiers; id "<id>#tiers"); 0: none.
+  double tier_probability = 0;
   /// Called from the calling thread as garments finish: (done, total).
   std::function<void(size_t, size_t)> progress;
 };
@@ -183,6 +188,8 @@ struct DatasetBuildSummary {
   size_t patterns = 0;     ///< garments written (augmented copies included)
   size_t joined = 0;       ///< of which joined copies (DatasetBuildOptions::joined_copies)
   size_t cut = 0;          ///< of which cut copies (DatasetBuildOptions::cut_probability)
+  size_t godets = 0;       ///< of which copies with godets (DatasetBuildOptions::godet_probability)
+  size_t tiers = 0;        ///< of which copies with tiers (DatasetBuildOptions::tier_probability)
   size_t panels = 0;
   size_t pairs = 0;        ///< unordered panel pairs, N(N−1)/2 per garment
   size_t seam_pairs = 0;   ///< ordered pairs with a GT seam
