@@ -125,7 +125,8 @@ StyledPattern add_godets(const Pattern& pattern, const GodetOptions& o) {
       piece.v0 = prev_vertex;
       const Curve after = sub_curve(c, s1, i + 1 < n ? (i + 1.5) * length / n - 0.5 * cut : length);
       const double tm = c.param_at_length(mid);
-      const Vec2 apex = c.point(tm) + depth * inward(panel, c.tangent(tm));
+      const Vec2 into = inward(panel, c.tangent(tm));
+      const Vec2 apex = c.point(tm) + depth * into;
       const Vec2 s = piece.curve.end(), e = after.start();
       const int vs = static_cast<int>(panel.vertices.size());
       panel.vertices.push_back(s);
@@ -146,7 +147,7 @@ StyledPattern add_godets(const Pattern& pattern, const GodetOptions& o) {
       from = s1;
 
       // The insert: apex at the cut's apex, its sides as long as the cut's, opened wider.
-      const Vec2 towards_hem = -inward(panel, c.tangent(tm));
+      const Vec2 towards_hem = -into;
       const Vec2 d1 = (s - apex).normalized(), d2 = (e - apex).normalized();
       const double open = half_open - 0.5 * std::acos(std::clamp(d1.dot(d2), -1.0, 1.0));
       auto opened = [&](const Vec2& d) { return rotate(d, cross(towards_hem, d) > 0 ? open : -open); };
