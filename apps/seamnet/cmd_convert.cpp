@@ -65,16 +65,7 @@ void run_convert(const ConvertArgs& a) {
   }
   int styled = -1;
   if (a.godets || a.tiers) {
-    StyledPattern st;
-    if (a.godets) {
-      GodetOptions go;
-      go.seed = a.seed;
-      st = add_godets(pattern, go);
-    } else {
-      TierOptions to;
-      to.seed = a.seed;
-      st = add_tiers(pattern, to);
-    }
+    StyledPattern st = add_style(pattern, a.godets ? Style::kGodets : Style::kTiers, a.seed);
     styled = st.added;
     st.pattern.warnings = pattern.warnings;
     pattern = std::move(st.pattern);

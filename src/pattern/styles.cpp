@@ -289,4 +289,15 @@ StyledPattern add_tiers(const Pattern& pattern, const TierOptions& o) {
   return out;
 }
 
+StyledPattern add_style(const Pattern& pattern, Style style, uint64_t seed) {
+  if (style == Style::kGodets) {
+    GodetOptions o;
+    o.seed = seed;
+    return add_godets(pattern, o);
+  }
+  TierOptions o;
+  o.seed = seed;
+  return add_tiers(pattern, o);
+}
+
 }  // namespace seamnet

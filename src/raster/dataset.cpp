@@ -744,17 +744,8 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
         if (std::uniform_real_distribution<double>(0.0, 1.0)(coin) >=
             (godets ? options.godet_probability : options.tier_probability))
           return;
-        const uint64_t style_seed = mix_seed(garment_seed, godets ? 5 : 6);
-        StyledPattern styled;
-        if (godets) {
-          GodetOptions go;
-          go.seed = style_seed;
-          styled = add_godets(p, go);
-        } else {
-          TierOptions to;
-          to.seed = style_seed;
-          styled = add_tiers(p, to);
-        }
+        StyledPattern styled =
+            add_style(p, godets ? Style::kGodets : Style::kTiers, mix_seed(garment_seed, godets ? 5 : 6));
         if (styled.added == 0) return;  // no skirt to change: no copy
         p = std::move(styled.pattern);
         id += godets ? "#godets" : "#tiers";

@@ -137,5 +137,15 @@ TEST(AddTiers, NeedsBothSidesOfEveryHemSewn) {
   EXPECT_EQ(t.pattern.stitches.size(), 1u);
 }
 
+TEST(AddStyle, IsTheBuilderWithDefaultOptionsAndTheSeed) {
+  const Pattern p = skirt();
+  GodetOptions go;
+  go.seed = 11;
+  EXPECT_EQ(add_style(p, Style::kGodets, 11).pattern.panels.back().vertices, add_godets(p, go).pattern.panels.back().vertices);
+  TierOptions to;
+  to.seed = 11;
+  EXPECT_EQ(add_style(p, Style::kTiers, 11).pattern.panels.back().vertices, add_tiers(p, to).pattern.panels.back().vertices);
+}
+
 }  // namespace
 }  // namespace seamnet

@@ -8,7 +8,7 @@
 /// and sew a tier's top to a waist. Both builders work on GarmentCode patterns with stitches
 /// (ground truth only: they use panel names to find the skirt panels) and return a new pattern
 /// whose stitches are its ground truth — training copies (`dataset build --godets / --tiers`) and
-/// evaluation sets (`dataset styles`).
+/// evaluation sets (`convert --godets / --tiers`, scripts/style_sets.sh).
 ///
 /// A skirt panel is one whose name-derived label (label_from_name) is a front or back skirt; its
 /// *hem* is its longest edge in no stitch whose middle lies in the lowest quarter of the panel's
@@ -74,5 +74,11 @@ struct TierOptions {
 /// next to another skirt panel's hem; otherwise — a slit — nothing is added). Tiers are named
 /// `<panel>_tier<k>` and take their panel's placement and loop direction.
 StyledPattern add_tiers(const Pattern& pattern, const TierOptions& options = {});
+
+enum class Style { kGodets, kTiers };
+
+/// add_godets or add_tiers with their default options and this seed: the one way `dataset build`
+/// and `convert` apply a style.
+StyledPattern add_style(const Pattern& pattern, Style style, uint64_t seed);
 
 }  // namespace seamnet
