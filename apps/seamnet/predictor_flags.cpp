@@ -60,6 +60,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-raise-tubes", f.no_raise_tubes,
                "leave a tube of two equal copies (a cuff's halves) with stage 1's share of the copy's belief instead of "
                "the probability that the copy has any tube partner (ablation)");
+  cmd.add_flag("--no-copy-slots", f.no_copy_slots,
+               "leave equal copies that claim separate stretches of one partner (godet inserts in the V cuts of one "
+               "hem) to one copy per partner instead of one copy per stretch (ablation)");
   cmd.add_flag("--no-twin-candidates", f.no_twin_candidates,
                "GarmentCode JSON: keep stage 1's candidate pairs only, instead of also reading the pair with each "
                "oppositely drawn twin of a candidate's partner, to take its place where it wins their twin claim "
@@ -131,6 +134,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.drop_disagreeing_cm = f.drop_disagreeing_cm;
   po.uncross_seams = !f.no_uncross;
   po.raise_tube_pairs = !f.no_raise_tubes;
+  po.copy_slots_apart = !f.no_copy_slots;
   po.twin_candidates = !f.no_twin_candidates;
   po.sides_apart = !f.no_sides_apart;
   po.canonical_starts = !f.no_canonical_starts;

@@ -20,6 +20,7 @@ struct PredictorFlags {
   std::string orientation = "grain";
   bool no_uncross = false;
   bool no_raise_tubes = false;
+  bool no_copy_slots = false;
   bool no_twin_candidates = false;
   bool no_sides_apart = false;
   bool no_canonical_starts = false;

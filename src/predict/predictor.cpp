@@ -862,9 +862,69 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
   return count;
 }
 
+// Mean distance (cm) between neighbouring samples of a reading (1 without positions).
+double sample_spacing(const BoundaryEvidence& r) {
+  const size_t S = r.position_cm.size();
+  if (S < 2 || S != r.prob.size()) return 1.0;
+  return std::max(1e-6, (r.position_cm.back() - r.position_cm.front()) / static_cast<double>(S - 1));
+}
+
+// Length (cm) of the samples of a reading at or above the threshold.
+double lit_length(const BoundaryEvidence& r, double threshold) {
+  size_t on = 0;
+  for (float v : r.prob) on += v >= threshold;
+  return static_cast<double>(on) * sample_spacing(r);
+}
+
+// The separate stretches ("slots") of a partner's boundary that congruent copies claim — one V cut
+// of a hem per godet insert: the runs of their strongest reading ≥ threshold, runs closer than
+// `join_cm` joined, each kept when its length is within [1/max_ratio, max_ratio] × the copies' own
+// lit length. Empty unless there are at least two.
+std::vector<SampleRun> copy_slots(const std::vector<const BoundaryEvidence*>& readings, double copy_cm,
+                                  double threshold, double join_cm, double max_ratio) {
+  if (readings.empty() || copy_cm <= 0) return {};
+  const size_t S = readings.front()->prob.size();
+  std::vector<float> peak(S, 0.0f);
+  for (const BoundaryEvidence* r : readings) {
+    if (r->prob.size() != S) return {};
+    for (size_t i = 0; i < S; ++i) peak[i] = std::max(peak[i], r->prob[i]);
+  }
+  const double spacing = sample_spacing(*readings.front());
+  std::vector<SampleRun> runs = runs_above(peak, threshold, spacing, 0.0);
+  // Join runs whose gap is shorter than join_cm (cyclically: the last may join the first).
+  std::vector<SampleRun> joined;
+  for (const SampleRun& r : runs) {
+    if (!joined.empty()) {
+      SampleRun& last = joined.back();
+      const size_t gap = (r.first + S - (last.first + last.count) % S) % S;
+      if (static_cast<double>(gap) * spacing < join_cm) {
+        last.count += gap + r.count;
+        continue;
+      }
+    }
+    joined.push_back(r);
+  }
+  if (joined.size() >= 2) {
+    SampleRun& last = joined.back();
+    const size_t gap = (joined.front().first + S - (last.first + last.count) % S) % S;
+    if (static_cast<double>(gap) * spacing < join_cm) {
+      last.count += gap + joined.front().count;
+      joined.erase(joined.begin());
+    }
+  }
+  std::vector<SampleRun> slots;
+  for (const SampleRun& r : joined) {
+    if (r.count >= S) return {};  // the whole outline: no separate stretches
+    const double ratio = static_cast<double>(r.count) * spacing / copy_cm;
+    if (ratio >= 1.0 / max_ratio && ratio <= max_ratio) slots.push_back(r);
+  }
+  if (slots.size() < 2) return {};
+  return slots;
+}
+
 int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
                            const std::vector<std::vector<double>>& connectivity, int max_members, double link_probability,
-                           const std::vector<bool>& clockwise, bool raise_tubes) {
+                           const std::vector<bool>& clockwise, bool raise_tubes, bool copy_slots_apart) {
   const int n = static_cast<int>(group.size());
   std::map<int, std::vector<int>> members;
   for (int i = 0; i < n; ++i) members[group[static_cast<size_t>(i)]].push_back(i);
@@ -890,19 +950,42 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
     for (float v : r) c += v >= threshold;
     return c;
   };
+  auto copy_reading = [&](size_t k, int g) -> const BoundaryEvidence& {
+    return group[static_cast<size_t>(evidence[k].panel_a)] == g ? evidence[k].a : evidence[k].b;
+  };
+  auto partner_reading = [&](size_t k, int g) -> BoundaryEvidence& {
+    return group[static_cast<size_t>(evidence[k].panel_a)] == g ? evidence[k].b : evidence[k].a;
+  };
   struct Item {
     int group, partner;
     size_t strength;
     std::vector<size_t> pairs;
+    bool slots = false;  // the copies claim ≥ 2 separate stretches of the partner, one copy long each
+  };
+  // Slots: a skirt panel with two V cuts takes two equal godet inserts, one per cut.
+  constexpr double kSlotJoinCm = 2.0, kSlotMaxRatio = 1.6;
+  auto slots_of = [&](const std::vector<size_t>& pairs, int g) {
+    std::vector<const BoundaryEvidence*> readings;
+    double copy_cm = 0;
+    for (size_t k : pairs) {
+      readings.push_back(&partner_reading(k, g));
+      copy_cm = std::max(copy_cm, lit_length(copy_reading(k, g), threshold));
+    }
+    return copy_slots(readings, copy_cm, threshold, kSlotJoinCm, kSlotMaxRatio);
   };
   std::vector<Item> items;
   for (auto& [key, pairs] : claims) {
     if (pairs.size() < 2) continue;
     size_t strength = 0;
     for (size_t k : pairs) strength = std::max(strength, count_on(partner_side(k, key.first)));
-    items.push_back({key.first, key.second, strength, pairs});
+    const bool slots = copy_slots_apart && !slots_of(pairs, key.first).empty();
+    items.push_back({key.first, key.second, strength, pairs, slots});
   }
-  std::stable_sort(items.begin(), items.end(), [](const Item& x, const Item& y) { return x.strength > y.strength; });
+  // Partners with slots share out their copies first; then by strength.
+  std::stable_sort(items.begin(), items.end(), [](const Item& x, const Item& y) {
+    return x.slots != y.slots ? x.slots : x.strength > y.strength;
+  });
+  std::set<int> spread;  // groups whose copies went to slots
   std::map<int, std::vector<bool>> taken;  // per copy
   std::vector<bool> removed(evidence.size(), false);
   int count = 0;
@@ -919,14 +1002,9 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
         return clockwise[static_cast<size_t>(copy_of(it.pairs[m], it.group))] == cw;
       });
     }
-    size_t best = 0;
-    double best_overlap = 2.0;
-    for (size_t m : order) {
-      const size_t k = it.pairs[m];
-      if (removed[k]) continue;
-      const int copy = copy_of(k, it.group);
+    auto taken_share = [&](size_t k) {
       const std::vector<float>& r = copy_side(k, it.group);
-      auto& t = taken[copy];
+      auto& t = taken[copy_of(k, it.group)];
       if (t.empty()) t.assign(r.size(), false);
       size_t on = 0, overlap = 0;
       for (size_t i = 0; i < r.size(); ++i)
@@ -934,20 +1012,71 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
           ++on;
           overlap += t[i];
         }
-      const double share = on > 0 ? static_cast<double>(overlap) / static_cast<double>(on) : 1.0;
+      return on > 0 ? static_cast<double>(overlap) / static_cast<double>(on) : 1.0;
+    };
+    auto take = [&](size_t k) {
+      const std::vector<float>& r = copy_side(k, it.group);
+      auto& t = taken[copy_of(k, it.group)];
+      for (size_t i = 0; i < r.size(); ++i)
+        if (r[i] >= threshold) t[i] = true;
+    };
+    if (it.slots) {
+      // The copies still free (less than half of their own outline taken) share out the slots,
+      // the slots nearest a copy's length first; each keeps the partner's samples of its slot.
+      std::vector<size_t> free;
+      for (size_t m : order)
+        if (!removed[it.pairs[m]] && taken_share(it.pairs[m]) < 0.5) free.push_back(it.pairs[m]);
+      std::vector<SampleRun> slots = free.size() >= 2 ? slots_of(free, it.group) : std::vector<SampleRun>{};
+      if (!slots.empty()) {
+        double copy_cm = 0;
+        for (size_t k : free) copy_cm = std::max(copy_cm, lit_length(copy_reading(k, it.group), threshold));
+        const double spacing = sample_spacing(partner_reading(free.front(), it.group));
+        std::stable_sort(slots.begin(), slots.end(), [&](const SampleRun& x, const SampleRun& y) {
+          return std::abs(std::log(static_cast<double>(x.count) * spacing / copy_cm)) <
+                 std::abs(std::log(static_cast<double>(y.count) * spacing / copy_cm));
+        });
+        const size_t kept = std::min(slots.size(), free.size());
+        for (size_t j = 0; j < kept; ++j) {
+          std::vector<float>& p = partner_reading(free[j], it.group).prob;
+          std::vector<bool> in_slot(p.size(), false);
+          for (size_t i = 0; i < slots[j].count; ++i) in_slot[(slots[j].first + i) % p.size()] = true;
+          for (size_t i = 0; i < p.size(); ++i)
+            if (!in_slot[i]) p[i] = 0.0f;
+          take(free[j]);
+        }
+        for (size_t k : it.pairs)
+          if (!removed[k] && std::find(free.begin(), free.begin() + static_cast<long>(kept), k) == free.begin() + static_cast<long>(kept)) {
+            removed[k] = true;
+            ++count;
+          }
+        spread.insert(it.group);
+        continue;
+      }
+    }
+    size_t best = 0;
+    double best_overlap = 2.0;
+    for (size_t m : order) {
+      const size_t k = it.pairs[m];
+      if (removed[k]) continue;
+      const double share = taken_share(k);
       if (share < best_overlap) {
         best_overlap = share;
         best = m;
       }
       if (share < 0.5) break;
     }
+    // Copies spread over slots are not given twice: a partner that finds them all taken keeps none.
+    if (spread.count(it.group) && best_overlap >= 0.5) {
+      for (size_t k : it.pairs)
+        if (!removed[k]) {
+          removed[k] = true;
+          ++count;
+        }
+      continue;
+    }
     const size_t keep = it.pairs[best];
     if (removed[keep]) continue;
-    const int copy = group[static_cast<size_t>(evidence[keep].panel_a)] == it.group ? evidence[keep].panel_a : evidence[keep].panel_b;
-    const std::vector<float>& r = copy_side(keep, it.group);
-    auto& t = taken[copy];
-    for (size_t i = 0; i < r.size(); ++i)
-      if (r[i] >= threshold) t[i] = true;
+    take(keep);
     for (size_t k : it.pairs)
       if (k != keep && !removed[k]) {
         removed[k] = true;
@@ -2020,7 +2149,8 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     for (const Boundary& b : boundaries) clockwise.push_back(b.is_clockwise());
   if (options_.group_candidates)
     assign_interchangeable(evidence, interchangeable, options_.reconstruct.threshold, out.connectivity, max_copies,
-                           options_.group_link_probability, clockwise, options_.raise_tube_pairs);
+                           options_.group_link_probability, clockwise, options_.raise_tube_pairs,
+                           options_.copy_slots_apart);
   // The outline's own junctions: stage 2's canonical boundaries unless they were resampled.
   std::vector<raster::CanonicalBoundary> canon;
   if (seam_input_.canon.resample_spacing_cm > 0) {

@@ -446,6 +446,53 @@ TEST(AssignInterchangeable, EachPartnerGetsItsOwnCopy) {
   EXPECT_EQ(single.size(), 2u);
 }
 
+// Panel 0 is a hem with two V cuts (samples 2–11 and 14–23 of 30, 1 cm apart), panel 3 a hem with
+// one (samples 0–9); panels 1 and 2 are two equal inserts, each sewn along its whole outline of 10
+// samples. Every insert's map lights both cuts of panel 0 and the cut of panel 3.
+std::vector<PairEvidence> godet_claims() {
+  auto hem = [](std::initializer_list<std::pair<int, int>> cuts) {
+    std::vector<float> p(30, 0.0f);
+    for (auto [from, to] : cuts)
+      for (int i = from; i <= to; ++i) p[static_cast<size_t>(i)] = 0.8f;
+    return reading(p);
+  };
+  auto insert = [] { return reading(std::vector<float>(10, 0.9f)); };
+  std::vector<PairEvidence> ev;
+  for (int c = 1; c <= 2; ++c) {
+    ev.push_back({0, c, hem({{2, 11}, {14, 23}}), insert(), 0.8});
+    ev.push_back({c, 3, insert(), hem({{0, 9}}), 0.9});
+  }
+  return ev;
+}
+
+TEST(AssignInterchangeable, CopiesShareOutThePartnersSeparateStretches) {
+  const std::vector<int> group = {0, 1, 1, 2};
+  auto ev = godet_claims();
+  EXPECT_EQ(assign_interchangeable(ev, group, 0.2, {}, 0, 0.5, {}, false, true), 2);
+  ASSERT_EQ(ev.size(), 2u);  // one insert per cut of panel 0; none left for panel 3
+  std::set<int> copies;
+  std::vector<bool> lit(30, false);
+  for (const PairEvidence& e : ev) {
+    ASSERT_EQ(e.panel_a, 0);
+    copies.insert(e.panel_b);
+    size_t on = 0;
+    for (size_t i = 0; i < 30; ++i)
+      if (e.a.prob[i] >= 0.2f) {
+        ++on;
+        EXPECT_FALSE(lit[i]) << "sample " << i << " given twice";
+        lit[i] = true;
+      }
+    EXPECT_EQ(on, 10u);                         // exactly one cut
+    EXPECT_EQ(e.b.prob, std::vector<float>(10, 0.9f));  // the insert's own side unchanged
+  }
+  EXPECT_EQ(copies, (std::set<int>{1, 2}));
+  // Without it each partner keeps one copy: panel 0 both cuts with one insert, panel 3 the other.
+  auto plain = godet_claims();
+  EXPECT_EQ(assign_interchangeable(plain, group, 0.2, {}, 0, 0.5, {}, false, false), 2);
+  ASSERT_EQ(plain.size(), 2u);
+  EXPECT_TRUE(has_pair(plain, 0, 1) != has_pair(plain, 0, 2));
+}
+
 TEST(FrontBackByLoopDirection, MergesFrontAndBackIntoTheLabelTheLoopNames) {
   namespace tp = testing_patterns;
   Pattern p;

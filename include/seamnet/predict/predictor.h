@@ -258,6 +258,11 @@ struct PredictorOptions {
   /// no garment lower; strict 0.8392 → 0.8395 (gc-mean 0.8175 → 0.8162: tubes of copies the file
   /// names the other way round).
   bool raise_tube_pairs = true;
+  /// Copies that claim two or more separate stretches of one partner, each about as long as a
+  /// copy's own sewn length (two equal godet inserts, the two V cuts of one skirt panel's hem), are
+  /// shared out one per stretch instead of one per partner; copies spread so are not given to a
+  /// later partner once taken (assign_interchangeable's `copy_slots_apart`).
+  bool copy_slots_apart = true;
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
   /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass, a
   /// small graph of the made pairs and their sources, with the twins' labels exchanged
@@ -501,11 +506,16 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
 /// partner outside the group (by 0.05) — these two linked as above — and neither in another such
 /// tube, takes pair probability 1 − Π over the copy's copies c of (1 − connectivity), and the two
 /// copies' other in-group pairs (the same maps, which would take the tube's samples) are removed.
+/// `copy_slots_apart`: where the copies' strongest reading of a partner q is ≥ 2 separate runs
+/// (gaps under 2 cm joined) each within 1.6× of a copy's own lit length — two equal godet inserts
+/// and the two V cuts of one hem — q is served first and keeps one free copy per run, each pair's
+/// reading of q cleared outside its run; a copy spread so is not given to a later partner that
+/// finds every copy taken (that partner keeps none).
 /// Returns the number of pairs removed.
 int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
                            const std::vector<std::vector<double>>& connectivity = {}, int max_members = 0,
                            double link_probability = 0.5, const std::vector<bool>& clockwise = {},
-                           bool raise_tubes = false);
+                           bool raise_tubes = false, bool copy_slots_apart = false);
 
 /// Per pair (a < b) made a candidate as a twin's pair: the candidate pairs (a < b) that made it.
 using TwinSources = std::map<std::pair<int, int>, std::vector<std::pair<int, int>>>;
