@@ -964,13 +964,20 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
   };
   // Slots: a skirt panel with two V cuts takes two equal godet inserts, one per cut.
   constexpr double kSlotJoinCm = 2.0, kSlotMaxRatio = 1.6;
+  constexpr double kSlotMinCopyShare = 0.4;  // an insert is sewn along most of its outline
   auto slots_of = [&](const std::vector<size_t>& pairs, int g) {
     std::vector<const BoundaryEvidence*> readings;
-    double copy_cm = 0;
+    double copy_cm = 0, copy_loop_cm = 0;
     for (size_t k : pairs) {
       readings.push_back(&partner_reading(k, g));
-      copy_cm = std::max(copy_cm, lit_length(copy_reading(k, g), threshold));
+      const BoundaryEvidence& own = copy_reading(k, g);
+      const double lit = lit_length(own, threshold);
+      if (lit > copy_cm) {
+        copy_cm = lit;
+        copy_loop_cm = sample_spacing(own) * static_cast<double>(own.prob.size());
+      }
     }
+    if (copy_cm < kSlotMinCopyShare * copy_loop_cm) return std::vector<SampleRun>{};
     return copy_slots(readings, copy_cm, threshold, kSlotJoinCm, kSlotMaxRatio);
   };
   std::vector<Item> items;

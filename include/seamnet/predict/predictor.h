@@ -507,7 +507,8 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
 /// tube, takes pair probability 1 − Π over the copy's copies c of (1 − connectivity), and the two
 /// copies' other in-group pairs (the same maps, which would take the tube's samples) are removed.
 /// `copy_slots_apart`: where the copies' strongest reading of a partner q is ≥ 2 separate runs
-/// (gaps under 2 cm joined) each within 1.6× of a copy's own lit length — two equal godet inserts
+/// (gaps under 2 cm joined) each within 1.6× of a copy's own lit length, itself at least 40 % of
+/// the copy's outline — two equal godet inserts
 /// and the two V cuts of one hem — q is served first and keeps one free copy per run, each pair's
 /// reading of q cleared outside its run; a copy spread so is not given to a later partner that
 /// finds every copy taken (that partner keeps none).
