@@ -281,10 +281,11 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
     [ "$(ls "$TMP"/dxf/*_stitched.svg | wc -l)" -eq "$n_dxf" ] && pass=$((pass + 1)) \
       || { fail=$((fail + 1)); echo "FAIL predict-dxf: not every DXF got a picture"; }
     # The racer-back tank top: its halves look like nothing GarmentCode has and come out unsewn, so
-    # its two pieces are read whole, and mirror completion gives both side seams. (The session-22
-    # stage 1 sewed both straps too, 4 seams; the session-23 one leaves them unsewn: docs/RESULTS.md.)
+    # its two pieces are read whole, and mirror completion gives both side seams and both straps.
+    # (With the session-17 seam model under the session-23 stage 1 the straps stayed unsewn, 2 seams;
+    # docs/RESULTS.md "Session 24".)
     check predict-tank 0 "$BIN" predict "$SHARED_DXF/WM SLIM TANK.DXF" -o "$TMP/tank.json" -j 1
-    expect_output predict-tank " 2 seams"
+    expect_output predict-tank " 4 seams"
   fi
   # Trousers of the 2021 dialect drawn as seen from outside: the two backs are shown to the networks
   # mirrored, as GarmentCode draws them, and come out labelled as backs (skipped without the data).
