@@ -965,19 +965,24 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
   // Slots: a skirt panel with two V cuts takes two equal godet inserts, one per cut.
   constexpr double kSlotJoinCm = 2.0, kSlotMaxRatio = 1.6;
   constexpr double kSlotMinCopyShare = 0.4;  // an insert is sewn along most of its outline
-  auto slots_of = [&](const std::vector<size_t>& pairs, int g) {
-    std::vector<const BoundaryEvidence*> readings;
-    double copy_cm = 0, copy_loop_cm = 0;
+  // The longest lit length of the copies' own readings (cm) and that copy's outline length.
+  auto copy_length = [&](const std::vector<size_t>& pairs, int g) {
+    double lit_cm = 0, loop_cm = 0;
     for (size_t k : pairs) {
-      readings.push_back(&partner_reading(k, g));
       const BoundaryEvidence& own = copy_reading(k, g);
       const double lit = lit_length(own, threshold);
-      if (lit > copy_cm) {
-        copy_cm = lit;
-        copy_loop_cm = sample_spacing(own) * static_cast<double>(own.prob.size());
+      if (lit > lit_cm) {
+        lit_cm = lit;
+        loop_cm = sample_spacing(own) * static_cast<double>(own.prob.size());
       }
     }
+    return std::make_pair(lit_cm, loop_cm);
+  };
+  auto slots_of = [&](const std::vector<size_t>& pairs, int g) {
+    const auto [copy_cm, copy_loop_cm] = copy_length(pairs, g);
     if (copy_cm < kSlotMinCopyShare * copy_loop_cm) return std::vector<SampleRun>{};
+    std::vector<const BoundaryEvidence*> readings;
+    for (size_t k : pairs) readings.push_back(&partner_reading(k, g));
     return copy_slots(readings, copy_cm, threshold, kSlotJoinCm, kSlotMaxRatio);
   };
   std::vector<Item> items;
@@ -1035,8 +1040,7 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
         if (!removed[it.pairs[m]] && taken_share(it.pairs[m]) < 0.5) free.push_back(it.pairs[m]);
       std::vector<SampleRun> slots = free.size() >= 2 ? slots_of(free, it.group) : std::vector<SampleRun>{};
       if (!slots.empty()) {
-        double copy_cm = 0;
-        for (size_t k : free) copy_cm = std::max(copy_cm, lit_length(copy_reading(k, it.group), threshold));
+        const double copy_cm = copy_length(free, it.group).first;
         const double spacing = sample_spacing(partner_reading(free.front(), it.group));
         std::stable_sort(slots.begin(), slots.end(), [&](const SampleRun& x, const SampleRun& y) {
           return std::abs(std::log(static_cast<double>(x.count) * spacing / copy_cm)) <
