@@ -63,6 +63,11 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-copy-slots", f.no_copy_slots,
                "leave equal copies that claim separate stretches of one partner (godet inserts in the V cuts of one "
                "hem) to one copy per partner instead of one copy per stretch (ablation)");
+  cmd.add_flag("--no-extend-corners", f.no_extend_corners,
+               "leave seam sides that stop a few cm short of a corner as read, instead of carrying them on to it where "
+               "the other side ends at a corner and the lengths then agree (ablation)");
+  cmd.add_option("--corner-reach", f.corner_reach_cm,
+                 "extend to corners: how far (cm) a seam side may be carried on to a corner (default 5)");
   cmd.add_flag("--no-twin-candidates", f.no_twin_candidates,
                "GarmentCode JSON: keep stage 1's candidate pairs only, instead of also reading the pair with each "
                "oppositely drawn twin of a candidate's partner, to take its place where it wins their twin claim "
@@ -135,6 +140,8 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.uncross_seams = !f.no_uncross;
   po.raise_tube_pairs = !f.no_raise_tubes;
   po.copy_slots_apart = !f.no_copy_slots;
+  po.extend_to_corners = !f.no_extend_corners;
+  if (f.corner_reach_cm >= 0) po.corner_extension.max_cm = f.corner_reach_cm;
   po.twin_candidates = !f.no_twin_candidates;
   po.sides_apart = !f.no_sides_apart;
   po.canonical_starts = !f.no_canonical_starts;

@@ -21,6 +21,8 @@ struct PredictorFlags {
   bool no_uncross = false;
   bool no_raise_tubes = false;
   bool no_copy_slots = false;
+  bool no_extend_corners = false;
+  double corner_reach_cm = -1;
   bool no_twin_candidates = false;
   bool no_sides_apart = false;
   bool no_canonical_starts = false;

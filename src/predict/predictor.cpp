@@ -2229,6 +2229,9 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   if (options_.close_junctions) added += close_junctions(rec.seams, boundaries, options_.junction_closure);
   if (options_.mirror_seams)
     added += complete_by_symmetry(rec.seams, boundaries, images, options_.symmetry);
+  if (options_.extend_to_corners)
+    added += extend_to_corners(rec.seams, boundaries, real_vertices(canon, options_.reconstruct.corner_turn_deg),
+                               options_.corner_extension);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);
   if (options_.uncross_seams) uncross_by_junctions(rec.seams, boundaries, options_.directions);
   if (options_.junction_directions) orient_by_junctions(rec.seams, boundaries, options_.directions, collars(out.labels));

@@ -28,6 +28,7 @@
 #include "seamnet/pattern/halves.h"
 #include "seamnet/nn/topology_net.h"
 #include "seamnet/raster/garment_input.h"
+#include "seamnet/reconstruct/corners.h"
 #include "seamnet/reconstruct/directions.h"
 #include "seamnet/reconstruct/reconstruct.h"
 #include "seamnet/reconstruct/ring_tails.h"
@@ -263,6 +264,10 @@ struct PredictorOptions {
   /// shared out one per stretch instead of one per partner; copies spread so are not given to a
   /// later partner once taken (assign_interchangeable's `copy_slots_apart`).
   bool copy_slots_apart = true;
+  /// Seam sides that stop a few cm short of a corner where the other side ends at one are carried
+  /// on to it when that brings the two lengths together (extend_to_corners, reconstruct/corners.h).
+  bool extend_to_corners = true;
+  CornerExtensionOptions corner_extension;
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
   /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass, a
   /// small graph of the made pairs and their sources, with the twins' labels exchanged

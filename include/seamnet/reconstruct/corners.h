@@ -1,0 +1,43 @@
+#pragma once
+/// Seam sides that stop short of a corner, or run past one, moved onto it where the lengths ask
+/// for it.
+///
+/// A seam map read at 64 px fades a few samples before the corner where a seam really ends, or
+/// bleeds a few samples past it round the corner, and snapping (ReconstructOptions::snap_corner_cm,
+/// 1.5 cm) only catches the nearest. A side 3–4 cm off costs the whole seam at the metric's 2 cm
+/// tolerance: its points are spread over a stretch 10 % too short or too long (a back's centre
+/// seam at 40.4 cm against its partner's 44.3, rand_X89M10INII: point F1 0.996 → 0.816).
+///
+/// `extend_to_corners` takes each seam between two panels whose correspondence is one linear
+/// piece and whose sides differ in length by at least `min_shortfall` (of the longer). An end of
+/// the shorter side is moved outward onto the next corner beyond it, or an end of the longer side
+/// inward onto the next corner inside it, when
+/// - the end of the other side that it meets is at a corner (within `at_corner_cm`) and this end
+///   is not;
+/// - that corner lies at most `max_cm` and `max_fraction` of the shorter side's length away, and
+///   (carried on) on a stretch no other seam sews;
+/// - the side is then at most `max_excess` (plus `at_corner_cm`) longer (carried on) or shorter
+///   (pulled back) than the other.
+/// Of the candidate moves the one that brings the lengths closest goes first; then one more if it
+/// still qualifies. Returns the number of ends moved (call classify_seams after).
+
+#include <vector>
+
+#include "seamnet/geometry/boundary.h"
+#include "seamnet/seams/seam.h"
+
+namespace seamnet {
+
+struct CornerExtensionOptions {
+  double max_cm = 5.0;
+  double max_fraction = 0.15;
+  double at_corner_cm = 0.5;
+  double min_shortfall = 0.015;
+  double max_excess = 0.02;
+};
+
+/// `corners[p]`: positions (panel p's stored loop, cm) of its corners.
+int extend_to_corners(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                      const std::vector<std::vector<double>>& corners, const CornerExtensionOptions& options = {});
+
+}  // namespace seamnet

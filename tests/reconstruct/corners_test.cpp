@@ -1,0 +1,101 @@
+// extend_to_corners: seam sides that stop short of a corner are carried on to it.
+#include "seamnet/reconstruct/corners.h"
+
+#include <gtest/gtest.h>
+
+#include "test_patterns.h"
+
+namespace seamnet {
+namespace {
+
+using testing_patterns::make_seam;
+using testing_patterns::rect;
+
+// Two counter-clockwise rectangles: panel 0 is 40 × 50 (bottom [0, 40], right [40, 90], top
+// [90, 130], left [130, 180]), panel 1 is 30 × 50 (bottom [0, 30], right [30, 80], top [80, 110],
+// left [110, 160]); their corners are the rectangles' corners.
+struct Fixture {
+  Pattern pattern;
+  std::vector<Boundary> boundaries;
+  std::vector<std::vector<double>> corners{{0, 40, 90, 130}, {0, 30, 80, 110}};
+  Fixture() {
+    pattern.panels = {rect("a", 0, 0, 40, 50), rect("b", 100, 0, 30, 50)};
+    boundaries = make_boundaries(pattern);
+  }
+};
+
+TEST(ExtendToCorners, CarriesAShortSideOnToTheCornerItsPartnerEndsAt) {
+  Fixture f;
+  // Panel 0's right side (corner to corner) to panel 1's left side read 4 cm short of the corner
+  // at 160 ≡ 0; reversed: panel 0's start (40, a corner) meets panel 1's end (156).
+  std::vector<Seam> seams{make_seam(0, 40, 50, 1, 110, 46)};
+  EXPECT_EQ(extend_to_corners(seams, f.boundaries, f.corners), 1);
+  EXPECT_NEAR(seams[0].b.start_cm, 110.0, 1e-9);
+  EXPECT_NEAR(seams[0].b.length_cm, 50.0, 1e-9);
+  EXPECT_NEAR(seams[0].a.start_cm, 40.0, 1e-9);  // the corner-to-corner side stays
+  EXPECT_NEAR(seams[0].a.length_cm, 50.0, 1e-9);
+  EXPECT_EQ(extend_to_corners(seams, f.boundaries, f.corners), 0);  // nothing left to do
+}
+
+TEST(ExtendToCorners, BothEndsTheCloserFitFirst) {
+  Fixture f;
+  // Panel 1's side starts 2 cm after its corner (110) and ends 4 cm before the next (160).
+  std::vector<Seam> seams{make_seam(0, 40, 50, 1, 112, 44)};
+  EXPECT_EQ(extend_to_corners(seams, f.boundaries, f.corners), 2);
+  EXPECT_NEAR(seams[0].b.start_cm, 110.0, 1e-9);
+  EXPECT_NEAR(seams[0].b.length_cm, 50.0, 1e-9);
+}
+
+TEST(ExtendToCorners, FollowsTheSeamDirection) {
+  Fixture f;
+  // Not reversed: start meets start. Panel 1's side [110, 156] now meets panel 0's start (40, a
+  // corner) with its start (110, a corner already) and panel 0's end (90, a corner) with its end.
+  std::vector<Seam> seams{make_seam(0, 40, 50, 1, 110, 46, /*reversed=*/false)};
+  EXPECT_EQ(extend_to_corners(seams, f.boundaries, f.corners), 1);
+  EXPECT_NEAR(seams[0].b.length_cm, 50.0, 1e-9);
+  // Where the end's partner is no corner (panel 0's side starts 3 cm in), nothing moves.
+  std::vector<Seam> off{make_seam(0, 43, 47, 1, 110, 42)};
+  EXPECT_EQ(extend_to_corners(off, f.boundaries, f.corners), 0);
+  EXPECT_NEAR(off[0].b.length_cm, 42.0, 1e-9);
+}
+
+TEST(ExtendToCorners, LeavesSidesThatAgreeAreFarOrWouldTakeAnotherSeamsStretch) {
+  Fixture f;
+  const std::vector<Seam> agree{make_seam(0, 40, 50, 1, 110, 49.5)};  // 1 % short: as read
+  const std::vector<Seam> far{make_seam(0, 40, 50, 1, 110, 44)};    // the corner 6 cm away
+  // Another seam sews the 4 cm before the corner.
+  const std::vector<Seam> taken{make_seam(0, 40, 50, 1, 110, 46), make_seam(1, 156, 4, 0, 0, 4)};
+  const std::vector<Seam> self{make_seam(1, 110, 46, 1, 30, 50)};  // self seams are left alone
+  for (const auto& before : {agree, far, taken, self}) {
+    std::vector<Seam> seams = before;
+    EXPECT_EQ(extend_to_corners(seams, f.boundaries, f.corners), 0);
+    for (size_t i = 0; i < seams.size(); ++i) {
+      EXPECT_DOUBLE_EQ(seams[i].a.length_cm, before[i].a.length_cm);
+      EXPECT_DOUBLE_EQ(seams[i].b.length_cm, before[i].b.length_cm);
+    }
+  }
+}
+
+TEST(ExtendToCorners, PullsALongSideBackOntoTheCornerItRunsPast) {
+  Fixture f;
+  // Panel 1's left side [110, 160] to panel 0's right side read 3 cm round the corner at 90 (onto
+  // the top): [40, 93]. Reversed: panel 0's end (93) meets panel 1's start (110, a corner).
+  std::vector<Seam> seams{make_seam(0, 40, 53, 1, 110, 50)};
+  EXPECT_EQ(extend_to_corners(seams, f.boundaries, f.corners), 1);
+  EXPECT_NEAR(seams[0].a.start_cm, 40.0, 1e-9);
+  EXPECT_NEAR(seams[0].a.length_cm, 50.0, 1e-9);
+  EXPECT_NEAR(seams[0].b.length_cm, 50.0, 1e-9);
+  // A side that is longer because it is gathered, with both ends at corners, stays.
+  std::vector<Seam> gathered{make_seam(0, 40, 50, 1, 30, 50), make_seam(0, 0, 40, 1, 0, 30)};
+  EXPECT_EQ(extend_to_corners(gathered, f.boundaries, f.corners), 0);
+  EXPECT_NEAR(gathered[1].a.length_cm, 40.0, 1e-9);
+}
+
+TEST(ExtendToCorners, RejectsCornerListsOfTheWrongSize) {
+  Fixture f;
+  std::vector<Seam> seams;
+  EXPECT_THROW(extend_to_corners(seams, f.boundaries, {{0.0}}), std::exception);
+}
+
+}  // namespace
+}  // namespace seamnet
