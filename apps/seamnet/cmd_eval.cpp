@@ -157,6 +157,10 @@ void register_eval(CLI::App& app) {
   st->add_flag("--merge-splits", a->eval.merge_splits,
                "predict on each pattern without the vertices that only split an edge where a seam ends (as held-out "
                "runs and CAD exports give it), scored against the file's seams");
+  st->add_option("--point-tolerance", a->eval.metrics.tol_cm,
+                 "point correspondence: a sample is right when its partner is within this many cm of the true one "
+                 "(diagnostic; the issue's metric is 2)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   st->add_flag("--by-labels", a->by_labels,
                "also print the point samples per pair of ground-truth panel labels (from the files' names), up to interchangeable panels");
   st->add_flag("--oracle-labels", a->oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");
