@@ -64,10 +64,10 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                "leave equal copies that claim separate stretches of one partner (godet inserts in the V cuts of one "
                "hem) to one copy per partner instead of one copy per stretch (ablation)");
   cmd.add_flag("--no-extend-corners", f.no_extend_corners,
-               "leave seam sides that stop a few cm short of a corner as read, instead of carrying them on to it where "
-               "the other side ends at a corner and the lengths then agree (ablation)");
+               "leave seam sides that stop a few cm short of a corner, or run past one, as read, instead of moving them "
+               "onto it where the other side ends at a corner and the lengths then agree (ablation)");
   cmd.add_option("--corner-reach", f.corner_reach_cm,
-                 "extend to corners: how far (cm) a seam side may be carried on to a corner (default 5)");
+                 "extend to corners: how far (cm) a seam end may be moved onto a corner (default 5)");
   cmd.add_flag("--no-twin-candidates", f.no_twin_candidates,
                "GarmentCode JSON: keep stage 1's candidate pairs only, instead of also reading the pair with each "
                "oppositely drawn twin of a candidate's partner, to take its place where it wins their twin claim "

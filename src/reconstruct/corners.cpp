@@ -48,7 +48,7 @@ int extend_to_corners(std::vector<Seam>& seams, const std::vector<Boundary>& bou
     if (s.panel_a == s.panel_b || s.knots.size() != 2) continue;
     for (int round = 0; round < 2; ++round) {
       const double la = s.a.length_cm, lb = s.b.length_cm;
-      if (std::min(la, lb) > (1.0 - o.min_shortfall) * std::max(la, lb)) break;
+      if (std::min(la, lb) > (1.0 - o.min_difference) * std::max(la, lb)) break;
       std::optional<Move> best;
       double best_error = std::numeric_limits<double>::infinity();
       // The shorter side carried on past its ends, or the longer one pulled back inside them.

@@ -264,8 +264,11 @@ struct PredictorOptions {
   /// shared out one per stretch instead of one per partner; copies spread so are not given to a
   /// later partner once taken (assign_interchangeable's `copy_slots_apart`).
   bool copy_slots_apart = true;
-  /// Seam sides that stop a few cm short of a corner where the other side ends at one are carried
-  /// on to it when that brings the two lengths together (extend_to_corners, reconstruct/corners.h).
+  /// Seam sides that stop a few cm short of a corner, or run a few cm past one, where the other side
+  /// ends at a corner are moved onto it when that brings the two lengths together
+  /// (extend_to_corners, reconstruct/corners.h). gcd val, anonymised: point F1 0.8395 → 0.8418, up
+  /// to interchangeable panels 0.9425 → 0.9448, success ~ 0.688 → 0.704; gc-mean 0.8209 → 0.8233,
+  /// ~ 0.9476 → 0.9505 (docs/RESULTS.md "Session 25").
   bool extend_to_corners = true;
   CornerExtensionOptions corner_extension;
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn

@@ -9,7 +9,7 @@
 /// seam at 40.4 cm against its partner's 44.3, rand_X89M10INII: point F1 0.996 → 0.816).
 ///
 /// `extend_to_corners` takes each seam between two panels whose correspondence is one linear
-/// piece and whose sides differ in length by at least `min_shortfall` (of the longer). An end of
+/// piece and whose sides differ in length by at least `min_difference` (of the longer). An end of
 /// the shorter side is moved outward onto the next corner beyond it, or an end of the longer side
 /// inward onto the next corner inside it, when
 /// - the end of the other side that it meets is at a corner (within `at_corner_cm`) and this end
@@ -32,7 +32,7 @@ struct CornerExtensionOptions {
   double max_cm = 5.0;
   double max_fraction = 0.15;
   double at_corner_cm = 0.5;
-  double min_shortfall = 0.015;
+  double min_difference = 0.015;
   double max_excess = 0.02;
 };
 
