@@ -2171,11 +2171,13 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   } else {
     for (const auto& panel : in2.panels) canon.push_back(panel.boundary);
   }
+  // Each panel's corners (stored-loop positions), for the collar, ring and corner steps.
+  const std::vector<std::vector<double>> corners = real_vertices(canon, options_.reconstruct.corner_turn_deg);
   if (options_.collar_edge_probability > 0) {
     std::vector<double> loop_length;
     for (const Boundary& b : boundaries) loop_length.push_back(b.length());
     believe_collars_by_edge_length(
-        evidence, out.labels, edge_lengths(real_vertices(canon, options_.reconstruct.corner_turn_deg), loop_length),
+        evidence, out.labels, edge_lengths(corners, loop_length),
         options_.collar_edge_probability);
   }
   if (options_.ring_interchangeable) {
@@ -2184,7 +2186,7 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
                          options_.reconstruct.min_segment_cm, options_.ring_min_members, &rings);
     if (options_.ring_partners && !rings.empty())
       share_ring_partners(evidence, rings, boundaries, out.connectivity,
-                          real_vertices(canon, options_.reconstruct.corner_turn_deg), options_.reconstruct.threshold,
+                          corners, options_.reconstruct.threshold,
                           options_.reconstruct.min_segment_cm, options_.ring_partner_max_ratio);
   }
   if (options_.resolve_twins) {
@@ -2230,8 +2232,7 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   if (options_.mirror_seams)
     added += complete_by_symmetry(rec.seams, boundaries, images, options_.symmetry);
   if (options_.extend_to_corners)
-    added += extend_to_corners(rec.seams, boundaries, real_vertices(canon, options_.reconstruct.corner_turn_deg),
-                               options_.corner_extension);
+    added += extend_to_corners(rec.seams, boundaries, corners, options_.corner_extension);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);
   if (options_.uncross_seams) uncross_by_junctions(rec.seams, boundaries, options_.directions);
   if (options_.junction_directions) orient_by_junctions(rec.seams, boundaries, options_.directions, collars(out.labels));

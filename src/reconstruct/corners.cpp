@@ -11,12 +11,8 @@ namespace seamnet {
 
 namespace {
 
-double loop_distance(const Boundary& b, double x, double y) {
-  return std::min(b.forward_distance(x, y), b.forward_distance(y, x));
-}
-
 bool near_corner(const Boundary& b, const std::vector<double>& corners, double x, double tolerance_cm) {
-  return std::any_of(corners.begin(), corners.end(), [&](double c) { return loop_distance(b, x, c) <= tolerance_cm; });
+  return std::any_of(corners.begin(), corners.end(), [&](double c) { return b.loop_distance(x, c) <= tolerance_cm; });
 }
 
 // Whether no seam but seams[skip] sews any of `iv` on `panel`.
