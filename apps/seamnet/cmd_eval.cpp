@@ -110,7 +110,7 @@ void register_eval_seam(CLI::App& eval) {
 // What `eval stitches` is told: the predictor's tuning knobs are bound to `po` directly, its
 // switches shared with `seamnet predict` to `flags`.
 struct StitchArgs {
-  std::string data, json_out, split, split_part = "val", models = "models", matcher;
+  std::string data, json_out, split, split_part = "val", models, matcher;
   StitchEvalOptions eval;
   PredictorOptions po;
   PredictorFlags flags;
@@ -165,7 +165,7 @@ void register_eval(CLI::App& app) {
                "also print the point samples per pair of ground-truth panel labels (from the files' names), up to interchangeable panels");
   st->add_flag("--oracle-labels", a->oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");
   add_predictor_flags(*st, a->flags);
-  st->add_option("--models", a->models, "folder with topology.pt and seam.pt (without --oracle)")->capture_default_str();
+  st->add_option("--models", a->models, "folder with topology.pt and seam.pt (without --oracle; default: the shipped models, as for predict)");
   st->add_option("--self-min", po.self_pair_min_confidence, "minimum confidence of a self-pair map (darts)")->capture_default_str();
   st->add_option("--matcher", a->matcher, "learned cluster matcher (default: <models>/matcher.json when it exists)");
   st->add_flag("--geometric-matcher", a->geometric, "match clusters by the geometric cost instead");
@@ -176,7 +176,7 @@ void register_eval(CLI::App& app) {
     SeamPredictor fn;
     StitchEvalOptions& opts = a->eval;
     PredictorOptions po = a->po;
-    po.use_models(a->models);
+    po.use_models(a->models.empty() ? default_models_dir() : a->models);
     if (!a->matcher.empty()) po.matcher_model = a->matcher;
     if (a->geometric) po.matcher_model.clear();
     if (opts.oracle && !po.matcher_model.empty())

@@ -29,19 +29,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// $SEAMNET_MODELS, then models/ beside the installed tree (<exe>/../models, the build folder's
-// parent in a checkout), then ./models.
-std::string default_models_dir() {
-  if (const char* env = std::getenv("SEAMNET_MODELS")) return env;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec)
-    for (const fs::path& p : {exe.parent_path().parent_path() / "models",
-                              exe.parent_path().parent_path() / "share" / "seamnet" / "models"})
-      if (fs::exists(p / "topology.pt")) return p.string();
-  return "models";
-}
-
 struct Args {
   std::vector<std::string> inputs;
   std::string out, models, svg, png;

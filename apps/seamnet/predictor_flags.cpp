@@ -1,6 +1,20 @@
 #include "predictor_flags.h"
 
+#include <cstdlib>
+#include <filesystem>
+
 namespace seamnet::cli {
+
+std::string default_models_dir() {
+  if (const char* env = std::getenv("SEAMNET_MODELS")) return env;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    for (const std::filesystem::path& p :
+         {exe.parent_path().parent_path() / "models", exe.parent_path().parent_path() / "share" / "seamnet" / "models"})
+      if (std::filesystem::exists(p / "topology.pt")) return p.string();
+  return "models";
+}
 
 void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_option("--threshold", f.threshold, "connectivity threshold of the candidate graph (< 0: the model's)")

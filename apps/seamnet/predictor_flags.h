@@ -35,6 +35,11 @@ struct PredictorFlags {
        no_junction_directions = false;
 };
 
+/// The models `seamnet predict` and `seamnet eval stitches` load without --models: $SEAMNET_MODELS,
+/// then models/ beside the installed tree (<exe>/../models, the build folder's parent in a
+/// checkout, or <exe>/../share/seamnet/models), then ./models.
+std::string default_models_dir();
+
 /// Declares the flags on `cmd`, bound to `f` (which must outlive the parse).
 void add_predictor_flags(CLI::App& cmd, PredictorFlags& f);
 

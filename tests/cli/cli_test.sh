@@ -214,6 +214,11 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   grep -q '"stitches"' "$TMP/pred.json" && grep -q '"seamnet"' "$TMP/pred.json" && [ -s "$TMP/pred.svg" ] \
     && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL predict-good: output incomplete"; }
   check predict-reads-output 0 "$BIN" info "$TMP/pred.json"
+  # eval stitches finds the shipped models as predict does, from any working folder.
+  ABS_BIN="$(cd "$(dirname "$BIN")" && pwd)/$(basename "$BIN")"
+  ABS_DATA="$(cd "$DATA" && pwd)"
+  check eval-default-models-elsewhere 0 bash -c "cd '$TMP' && '$ABS_BIN' eval stitches --data '$ABS_DATA/gc' --limit 1"
+  expect_output eval-default-models-elsewhere "point F1"
   # train average: the mean of models of one kind; mixed kinds, missing and garbage files refused.
   M="$DATA/../../models"
   check train-average 0 "$BIN" train average "$M/topology.pt" "$M/topology.pt" -o "$TMP/avg.pt"
