@@ -55,6 +55,10 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-close-junctions", f.no_close_junctions,
                "leave band ends (collar, cuff, waistband halves) unsewn where stage 2 found no seam between them "
                "(ablation)");
+  cmd.add_flag("--no-displace-copies", f.no_displace_copies,
+               "closing band ends at junctions: leave an end sewn to a copy of its own panel (two collar fronts sewn "
+               "to each other at both ends, like a tube) as it is instead of moving it to the band's other half "
+               "(ablation)");
   cmd.add_flag("--no-group-candidates", f.no_groups,
                "leave pairs with interchangeable copies (equal cuffs) to their own stage-1 probability (ablation)");
   cmd.add_flag("--no-uncross", f.no_uncross,
@@ -140,6 +144,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.ring_partners = !f.no_ring_partners;
   po.ring_tails = !f.no_ring_tails;
   po.close_junctions = !f.no_close_junctions;
+  po.junction_closure.displace_copies = !f.no_displace_copies;
   po.group_candidates = !f.no_groups;
   po.tubes_by_loop_direction = !f.no_tubes;
   po.split_halves = !f.no_halves;

@@ -22,6 +22,7 @@ struct PredictorFlags {
   bool no_raise_tubes = false;
   bool no_copy_slots = false;
   bool no_extend_corners = false;
+  bool no_displace_copies = false;
   double corner_reach_cm = -1;
   bool no_twin_candidates = false;
   bool no_sides_apart = false;

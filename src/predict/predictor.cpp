@@ -2228,7 +2228,11 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   }
   if (options_.drop_disagreeing_cm > 0)
     added += drop_disagreeing_seams(rec.seams, boundaries, options_.drop_disagreeing_cm, options_.directions);
-  if (options_.close_junctions) added += close_junctions(rec.seams, boundaries, options_.junction_closure);
+  if (options_.close_junctions) {
+    JunctionClosureOptions closure = options_.junction_closure;
+    closure.displace_copies &= loops;
+    added += close_junctions(rec.seams, boundaries, closure);
+  }
   if (options_.mirror_seams)
     added += complete_by_symmetry(rec.seams, boundaries, images, options_.symmetry);
   if (options_.extend_to_corners)

@@ -156,8 +156,52 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
                     const JunctionClosureOptions& options) {
   const size_t original = seams.size();
   const double tol = options.junction_tol_cm;
+  std::vector<bool> gone(original, false);  // seams displaced by a closure (removed at the end)
+  auto live = [&]() {
+    std::vector<Seam> out;
+    for (size_t k = 0; k < seams.size(); ++k)
+      if (k >= gone.size() || !gone[k]) out.push_back(seams[k]);
+    return out;
+  };
+  auto copies = [&](int p, int q) {
+    const Boundary &x = boundaries[static_cast<size_t>(p)], &y = boundaries[static_cast<size_t>(q)];
+    return x.edge_count() == y.edge_count() && x.is_clockwise() == y.is_clockwise() &&
+           std::abs(x.length() - y.length()) <= options.copy_tolerance * std::max(x.length(), y.length());
+  };
+  // The seams that sew edge e of panel h to a copy of h (not to `other`) sewn to h more than
+  // once, each lying on the edge; false when anything else sews the edge.
+  auto displaceable = [&](int h, int other, const BoundaryInterval& e, std::vector<size_t>* which) {
+    const double L = boundaries[static_cast<size_t>(h)].length();
+    for (size_t k = 0; k < original; ++k) {
+      if (gone[k]) continue;
+      const Seam& d = seams[k];
+      for (int side = 0; side < 2; ++side) {
+        if (panel_of(d, side) != h) continue;
+        const BoundaryInterval& iv = interval_of(d, side);
+        if (interval_overlap(e, iv, L) <= options.max_sewn_share * e.length_cm) continue;
+        const int x = panel_of(d, 1 - side);
+        const BoundaryInterval grown{boundaries[static_cast<size_t>(h)].wrap(e.start_cm - tol), e.length_cm + 2 * tol};
+        if (x == h || x == other || !copies(h, x) || interval_overlap(grown, iv, L) < iv.length_cm - 1e-6)
+          return false;
+        int between = 0;  // a tube: h and x sewn to each other more than once
+        for (size_t m = 0; m < original; ++m) {
+          const Seam& t = seams[m];
+          if (!gone[m] && ((t.panel_a == h && t.panel_b == x) || (t.panel_a == x && t.panel_b == h))) ++between;
+        }
+        if (between < 2) return false;
+        which->push_back(k);
+      }
+    }
+    for (size_t k = original; k < seams.size(); ++k)
+      for (int side = 0; side < 2; ++side)
+        if (panel_of(seams[k], side) == h &&
+            interval_overlap(e, interval_of(seams[k], side), L) > options.max_sewn_share * e.length_cm)
+          return false;
+    return true;
+  };
   int added = 0;
   for (size_t k3 = 0; k3 < original; ++k3) {
+    if (gone[k3]) continue;
     const Seam s3 = seams[k3];
     if (s3.panel_a == s3.panel_b) continue;  // (seams grows below: s3 is a copy)
     const int t1 = s3.panel_a, t2 = s3.panel_b;
@@ -166,7 +210,7 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
       // S1 on T1 and S2 on T2 that end at the junction, to other panels.
       for (size_t k1 = 0; k1 < original; ++k1)
         for (size_t k2 = 0; k2 < original; ++k2) {
-          if (k1 == k3 || k2 == k3 || k1 == k2) continue;
+          if (k1 == k3 || k2 == k3 || k1 == k2 || gone[k1] || gone[k2] || gone[k3]) continue;
           const Seam s1 = seams[k1];  // copies: seams grows below
           const Seam s2 = seams[k2];
           if ((s1.panel_a != t1 && s1.panel_b != t1) || (s2.panel_a != t2 && s2.panel_b != t2)) continue;
@@ -180,7 +224,7 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
                   boundaries[t2].loop_distance(end_position(s2, t2s, u2, boundaries), j2) > tol)
                 continue;
               const double p1 = end_position(s1, 1 - t1s, u1, boundaries), p2 = end_position(s2, 1 - t2s, u2, boundaries);
-              if (touching_seam(seams, h1, h2, p1, p2, boundaries, tol) >= 0) continue;  // closed already
+              if (touching_seam(live(), h1, h2, p1, p2, boundaries, tol) >= 0) continue;  // closed already
               BoundaryInterval e1, e2;
               bool f1 = false, f2 = false;
               if (!edge_leaving(s1, 1 - t1s, u1, boundaries, tol, &e1, &f1) ||
@@ -190,9 +234,16 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
               if (lo <= 0 || (hi / lo > options.max_length_ratio && hi - lo > options.length_tol_cm)) continue;
               const double band = std::min(interval_of(s1, 1 - t1s).length_cm, interval_of(s2, 1 - t2s).length_cm);
               if (hi > options.max_edge_share * band) continue;
-              if (sewn_length(seams, h1, e1, boundaries[h1].length()) > options.max_sewn_share * e1.length_cm ||
-                  sewn_length(seams, h2, e2, boundaries[h2].length()) > options.max_sewn_share * e2.length_cm)
-                continue;
+              // Free edges, or (displace_copies) edges sewn only to copies of their own panels.
+              std::vector<size_t> displaced;
+              const std::vector<Seam> now = live();
+              const bool free1 =
+                  sewn_length(now, h1, e1, boundaries[h1].length()) <= options.max_sewn_share * e1.length_cm;
+              const bool free2 =
+                  sewn_length(now, h2, e2, boundaries[h2].length()) <= options.max_sewn_share * e2.length_cm;
+              if (!free1 && !(options.displace_copies && displaceable(h1, h2, e1, &displaced))) continue;
+              if (!free2 && !(options.displace_copies && displaceable(h2, h1, e2, &displaced))) continue;
+              for (size_t k : displaced) gone[k] = true;
               Seam c;
               c.panel_a = h1;
               c.panel_b = h2;
@@ -206,6 +257,11 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
             }
         }
     }
+  }
+  if (std::find(gone.begin(), gone.end(), true) != gone.end()) {
+    std::vector<Seam> kept = live();
+    added += static_cast<int>(seams.size() - kept.size());  // changed: the caller reclassifies
+    seams = std::move(kept);
   }
   return added;
 }

@@ -233,6 +233,7 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   expect_output train-average-garbage "neither a seam model"
   check train-average-one 114 "$BIN" train average "$M/seam.pt" -o "$TMP/avg_one.pt"
   check predict-max-partners 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred2.json" --max-partners 1 -j 1
+  check predict-no-displace-copies 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred3.json" --no-displace-copies -j 1
   # No identical panels in this pattern: --no-ring changes nothing.
   check predict-no-ring 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nr.json" --no-ring -j 1
   cmp -s "$TMP/pred.json" "$TMP/pred_nr.json" && pass=$((pass + 1)) \

@@ -146,5 +146,52 @@ TEST(CloseJunctions, LeavesUnequalLongOrSewnEdgesOpen) {
   EXPECT_EQ(close_junctions(sewn.seams, sewn.boundaries), 0);
 }
 
+// H1's two ends sewn to a copy of H1 drawn the same way (panel 4), as if the two were a cuff's
+// tube: H1's loop runs bottom [0, 20], right [20, 25], top [25, 45], left [45, 50]. The junction
+// says the right end meets H2; that copy seam goes, the one on the left end stays.
+Band band_with_copy_tube(bool copy_clockwise) {
+  Band b = band(5, 5);
+  b.pattern.panels.push_back(rect("h1_copy", 0, 0, 20, 5, copy_clockwise));
+  b.boundaries = make_boundaries(b.pattern);
+  b.seams.push_back(seam(2, 20, 5, 4, 45, 5, true));  // H1 right – copy left
+  b.seams.push_back(seam(2, 45, 5, 4, 20, 5, true));  // H1 left – copy right
+  return b;
+}
+
+TEST(CloseJunctions, MovesAnEndSewnToASameWayCopyTwiceToTheBandsOtherHalf) {
+  Band b = band_with_copy_tube(false);
+  EXPECT_EQ(close_junctions(b.seams, b.boundaries), 2);  // one seam added, one removed
+  ASSERT_EQ(b.seams.size(), 5u);
+  int tube = 0, closure = 0;
+  for (const Seam& s : b.seams) {
+    if (s.panel_a == 2 && s.panel_b == 4) {
+      ++tube;
+      EXPECT_NEAR(s.a.start_cm, 45, 1e-9);  // the left end's seam stays
+    }
+    if (s.panel_a == 2 && s.panel_b == 3) {
+      ++closure;
+      EXPECT_NEAR(s.a.start_cm, 20, 1e-9);
+      EXPECT_NEAR(s.b.start_cm, 45, 1e-9);
+    }
+  }
+  EXPECT_EQ(tube, 1);
+  EXPECT_EQ(closure, 1);
+
+  JunctionClosureOptions keep;
+  keep.displace_copies = false;
+  Band kept = band_with_copy_tube(false);
+  EXPECT_EQ(close_junctions(kept.seams, kept.boundaries, keep), 0);
+}
+
+TEST(CloseJunctions, KeepsATubeOfHalvesDrawnOppositeWaysAndASingleSeamToACopy) {
+  Band tube = band_with_copy_tube(true);  // a front and a back half: a real tube
+  EXPECT_EQ(close_junctions(tube.seams, tube.boundaries), 0);
+  EXPECT_EQ(tube.seams.size(), 5u);
+  Band once = band_with_copy_tube(false);
+  once.seams.pop_back();  // only the right end sewn to the copy
+  EXPECT_EQ(close_junctions(once.seams, once.boundaries), 0);
+  EXPECT_EQ(once.seams.size(), 4u);
+}
+
 }  // namespace
 }  // namespace seamnet

@@ -192,7 +192,11 @@ struct PredictorOptions {
   RingTailOptions ring_tail;
   /// Band ends closed at junctions (close_junctions, reconstruct/ring_tails.h): collar, cuff and
   /// waistband halves sewn to each other where the pieces they are sewn to meet. Measured in
-  /// docs/RESULTS.md ("Session 12").
+  /// docs/RESULTS.md ("Session 12"). Its displace_copies (an end sewn to a same-way copy of its
+  /// own panel that is sewn to it twice moves to the band's other half; only where loops tell
+  /// mirroring, `--no-displace-copies` to leave it): gcd val, anonymised, up to interchangeable
+  /// panels point F1 0.9486 → 0.9491 (7 garments higher, none lower), gc-mean val 0.9525 → 0.9532
+  /// (docs/RESULTS.md "Session 26").
   bool close_junctions = true;
   JunctionClosureOptions junction_closure;
   /// Mirror completion (complete_by_symmetry, reconstruct/symmetry.h): a seam gets its mirror

@@ -50,6 +50,14 @@ struct JunctionClosureOptions {
   /// Band ends are short: each edge at most this share of the band's seams S1 and S2 (a hood's
   /// face opening, as long as its neckline or longer, stays open).
   double max_edge_share = 1.6;
+  /// An edge sewn only by seams that lie on it and join its panel to a copy of that panel drawn
+  /// the same way (same edge count and loop direction, perimeters within copy_tolerance) and sewn
+  /// to it more than once is taken as free, and those seams are removed: a collar's two front halves sewn to each other at both
+  /// ends as if they were a cuff's tube, where the junction of shoulder and neckline seams says
+  /// the end at the shoulder meets the back half. (A tube joins halves drawn opposite ways, a
+  /// front and a back; only for loops that tell, GarmentCode JSON.)
+  bool displace_copies = true;
+  double copy_tolerance = 0.002;
 };
 
 /// Closes bands at their junctions. Where two pieces of an opening (T1, T2: front and back torso,
@@ -59,7 +67,9 @@ struct JunctionClosureOptions {
 /// leaves the junction away from S1 is sewn to the edge of H2 that leaves it away from S2, from
 /// the junction on, when both edges are free and equally long. Stage 2 misses most of these short
 /// band ends (gcd val: collar, cuff and waistband halves are the most missed pairs after the
-/// armhole tails). Returns the number of seams added (appended; call classify_seams after).
+/// armhole tails). With `displace_copies`, an edge sewn only to a same-way copy of its own panel
+/// (JunctionClosureOptions) counts as free and those seams are removed. Returns the number of
+/// seams added (appended) plus those removed (call classify_seams after when it is not 0).
 int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                     const JunctionClosureOptions& options = {});
 
