@@ -49,6 +49,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                "in a ring (ablation)");
   cmd.add_flag("--no-ring-partners", f.no_ring_partners,
                "leave a ring's waistband or flounce sewn to one member instead of shared out along the ring (ablation)");
+  cmd.add_flag("--no-ring-darts", f.no_ring_darts,
+               "sharing a ring's waistband or torsos out: take only a partner's longest lit run, not the runs its "
+               "darts separate (ablation)");
   cmd.add_flag("--no-ring-tails", f.no_ring_tails,
                "GarmentCode JSON: leave out the short tail seams where an armhole meets a sleeve cap off its top "
                "(ablation)");
@@ -142,6 +145,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.labels_by_loop_direction = !f.no_loop_direction;
   po.ring_interchangeable = !f.no_ring;
   po.ring_partners = !f.no_ring_partners;
+  po.ring_partner_darts = !f.no_ring_darts;
   po.ring_tails = !f.no_ring_tails;
   po.close_junctions = !f.no_close_junctions;
   po.junction_closure.displace_copies = !f.no_displace_copies;

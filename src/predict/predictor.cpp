@@ -466,7 +466,7 @@ size_t run_overlap(const SampleRun& x, const SampleRun& y, size_t S) {
 int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<InterchangeableRing>& rings,
                         const std::vector<Boundary>& boundaries, const std::vector<std::vector<double>>& connectivity,
                         const std::vector<std::vector<double>>& corners, double threshold, double min_run_cm,
-                        double max_length_ratio, double link_cm) {
+                        double max_length_ratio, double link_cm, bool step_over_darts) {
   static const std::vector<double> kNone;
   auto corners_of = [&](int panel) -> const std::vector<double>& {
     return static_cast<size_t>(panel) < corners.size() ? corners[static_cast<size_t>(panel)] : kNone;
@@ -503,7 +503,20 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
       std::vector<float> peak, member_peak;  // strongest reading over the members: partner side, member side
       const std::vector<double>* pos = nullptr;
       SampleRun run, member_run;
+      std::vector<char> lit;        // per sample of `run`: sewn (0: a dart's stretch the run steps over)
+      std::vector<double> along_cm;  // per sample of `run`: position on the partner's path (lit samples only)
       double length_cm = 0, any = 0;
+    };
+    // Per panel, its strongest self-pair reading (darts), for stepping over darts in a partner's run.
+    auto self_reading = [&](int panel) {
+      std::vector<float> out;
+      for (const PairEvidence& e : evidence) {
+        if (e.panel_a != panel || e.panel_b != panel) continue;  // a self pair reads one side, a
+        if (out.empty()) out.assign(e.a.prob.size(), 0.0f);
+        if (out.size() != e.a.prob.size()) continue;
+        for (size_t i = 0; i < out.size(); ++i) out[i] = std::max(out[i], e.a.prob[i]);
+      }
+      return out;
     };
     std::vector<Partner> partners;
     auto mid_of = [S](const SampleRun& r) { return (r.first + r.count / 2) % S; };
@@ -533,14 +546,73 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
       if (!ok || q.peak.empty()) continue;
       const double partner_cm = boundaries[static_cast<size_t>(panel)].length();
       const double spacing = partner_cm / static_cast<double>(q.peak.size());
-      q.run = longest(runs_above(q.peak, threshold, spacing, min_run_cm));
+      const std::vector<SampleRun> runs = runs_above(q.peak, threshold, spacing, min_run_cm);
+      q.run = longest(runs);
       q.member_run = longest(runs_above(q.member_peak, threshold, member_spacing, min_run_cm));
       if (q.run.count == 0 || q.member_run.count == 0) continue;
+      const size_t P = q.peak.size();
+      std::vector<char> lit(P, 0);
+      auto mark = [&](const SampleRun& r) {
+        for (size_t c = 0; c < r.count; ++c) lit[(r.first + c) % P] = 1;
+      };
+      mark(q.run);
+      if (step_over_darts && runs.size() > 1) {
+        // The partner's waist may be cut by darts (a bodice's bottom): runs whose gaps the
+        // partner's own self-pair map lights (most of the gap) join the longest, in loop order.
+        const std::vector<float> self = self_reading(panel);
+        auto dart_gap = [&](size_t from, size_t count) {
+          if (self.size() != P || count == 0 || static_cast<double>(count) * spacing > 0.4 * partner_cm) return false;
+          size_t on = 0;
+          for (size_t c = 0; c < count; ++c) on += self[(from + c) % P] >= threshold;
+          return on >= 0.6 * static_cast<double>(count);
+        };
+        bool grew = true;
+        while (grew) {
+          grew = false;
+          for (const SampleRun& r : runs) {
+            if ((r.first + P - q.run.first) % P < q.run.count || q.run.count + r.count >= P) continue;
+            const size_t end = (q.run.first + q.run.count) % P;      // first sample after the run
+            const size_t r_end = (r.first + r.count) % P;
+            const size_t gap_after = (r.first + P - end) % P;       // run … gap … r
+            const size_t gap_before = (q.run.first + P - r_end) % P;  // r … gap … run
+            if (gap_after < gap_before && dart_gap(end, gap_after)) {
+              q.run.count += gap_after + r.count;
+              grew = true;
+            } else if (gap_before <= gap_after && dart_gap(r_end, gap_before)) {
+              q.run.first = r.first;
+              q.run.count += gap_before + r.count;
+              grew = true;
+            } else {
+              continue;
+            }
+            mark(r);
+            break;
+          }
+        }
+      }
+      const SampleRun before = q.run;
       q.run = grow_to_corners(q.run, q.peak, *q.pos, partner_cm, corners_of(panel), kMaxGrow, kCornerCm);
+      for (size_t c = 0; c < q.run.count; ++c) {
+        const size_t i = (q.run.first + c) % P;
+        if ((i + P - before.first) % P >= before.count) lit[i] = 1;  // grown to a corner
+      }
+      q.lit.assign(q.run.count, 0);
+      q.along_cm.assign(q.run.count, 0.0);
+      double along = 0;
+      size_t lit_count = 0;
+      for (size_t c = 0; c < q.run.count; ++c) {
+        const size_t i = (q.run.first + c) % P;
+        q.lit[c] = lit[i];
+        q.along_cm[c] = along;
+        if (lit[i]) {
+          along += spacing;
+          ++lit_count;
+        }
+      }
       // The run the partner lights on the members is neither of their ring sides.
       const size_t m = mid_of(q.member_run);
       if (inside(ring.sides[0][0], m) || inside(ring.sides[0][1], m)) continue;
-      q.length_cm = static_cast<double>(q.run.count) * spacing;
+      q.length_cm = static_cast<double>(lit_count) * spacing;
       double none = 1;
       for (int member : ring.members) none *= 1 - connectivity[static_cast<size_t>(panel)][static_cast<size_t>(member)];
       q.any = 1 - none;
@@ -665,7 +737,8 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
           size_t on_p = 0, on_m = 0;
           for (size_t c = 0; c < q.run.count; ++c) {
             const size_t i = (q.run.first + c) % q.pos->size();
-            const double x = lo + along_run(*q.pos, q.run.first, i, L) + 0.5 * partner_spacing;
+            if (!q.lit[c]) continue;  // a dart's stretch
+            const double x = lo + q.along_cm[c] + 0.5 * partner_spacing;
             if (x >= m_lo && x < m_hi) {
               ps.prob[i] = q.peak[i];
               ++on_p;
@@ -2187,7 +2260,8 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     if (options_.ring_partners && !rings.empty())
       share_ring_partners(evidence, rings, boundaries, out.connectivity,
                           corners, options_.reconstruct.threshold,
-                          options_.reconstruct.min_segment_cm, options_.ring_partner_max_ratio);
+                          options_.reconstruct.min_segment_cm, options_.ring_partner_max_ratio, 3.0,
+                          options_.ring_partner_darts);
   }
   if (options_.resolve_twins) {
     // Not a structured binding: the resolver lambda below captures them (C++17 cannot).

@@ -892,6 +892,46 @@ TEST(ShareRingPartners, LeavesPartnersWhoseLengthDoesNotMatch) {
   EXPECT_EQ(share_ring_partners(c.evidence, {}, c.boundaries, c.connectivity, {}, 0.2, 2.0), 0);
 }
 
+TEST(ShareRingPartners, StepsOverTheDartsInAPartnersWaist) {
+  // The band's bottom lit on [0, 20] and [30, 50] only, the 8 samples between them lit by the
+  // band's own self-pair map (a dart, as in a bodice's bottom edge): the two runs are one waist
+  // of 42 samples for the five gores; the dart's stretch goes to none of them.
+  auto make = [](bool dart) {
+    RingCase c = band_case(0, 50);
+    std::vector<float> self(110, 0.0f);
+    for (int g = 0; g < 5; ++g)
+      for (int x = 21; x <= 29; ++x) c.evidence[c.evidence.size() - 5 + g].b.prob[static_cast<size_t>(x)] = 0;
+    for (int x = 21; x <= 29; ++x) self[static_cast<size_t>(x)] = 0.9f;
+    if (dart) c.evidence.push_back({5, 5, reading(self), {}, 1.0});
+    return c;
+  };
+  const auto corners_of = [](const RingCase& c) { return real_vertices(raster::canonicalise(c.pattern), 20.0); };
+  RingCase c = make(true);
+  std::vector<InterchangeableRing> rings;
+  ASSERT_EQ(ring_interchangeable(c.evidence, c.group, c.boundaries, c.connectivity, 0.2, 2.0, 5, &rings), 1);
+  ASSERT_EQ(share_ring_partners(c.evidence, rings, c.boundaries, c.connectivity, corners_of(c), 0.2, 2.0), 1);
+  std::vector<int> covered(110, 0);
+  int band_pairs = 0;
+  for (const PairEvidence& e : c.evidence) {
+    if (e.panel_a == 5 || e.panel_b != 5) continue;
+    ++band_pairs;
+    for (int x = 0; x < 110; ++x) covered[static_cast<size_t>(x)] += e.b.prob[static_cast<size_t>(x)] > 0;
+  }
+  EXPECT_EQ(band_pairs, 5);
+  for (int x = 0; x < 110; ++x) EXPECT_EQ(covered[static_cast<size_t>(x)], (x <= 20 || (x >= 30 && x <= 50)) ? 1 : 0) << x;
+
+  // Without the dart's map, or with stepping over darts off, the longest run alone is too short.
+  for (bool dart : {false, true}) {
+    RingCase d = make(dart);
+    std::vector<InterchangeableRing> r;
+    ASSERT_EQ(ring_interchangeable(d.evidence, d.group, d.boundaries, d.connectivity, 0.2, 2.0, 5, &r), 1);
+    EXPECT_EQ(share_ring_partners(d.evidence, r, d.boundaries, d.connectivity, corners_of(d), 0.2, 2.0, 1.6, 3.0,
+                                  /*step_over_darts=*/!dart),
+              0)
+        << dart;
+  }
+}
+
 TEST(ShareRingPartners, ThePathStartsAtASideSeamNotBetweenTwins) {
   namespace tp = testing_patterns;
   // The five gores of ring_case under three partners, every gore–partner pair reading 0.5 on the

@@ -176,8 +176,16 @@ struct PredictorOptions {
   /// 0.865, success 0.362 → 0.377; strict point F1 0.7666 → 0.7647, as for rings
   /// (docs/RESULTS.md "Session 11").
   bool ring_partners = true;
-  /// share_ring_partners' max_length_ratio.
-  double ring_partner_max_ratio = 1.6;
+  /// share_ring_partners' max_length_ratio. 1.6 until session 26; with ring_partner_darts, 2.0
+  /// (a bodice's bottom gathered 1.8× onto many gores' tops, rand_6N8ZV0QG6S): gcd val,
+  /// anonymised, up to interchangeable panels 0.9495 → 0.9497 (one garment higher, none lower),
+  /// gc-mean unchanged (docs/RESULTS.md "Session 26").
+  double ring_partner_max_ratio = 2.0;
+  /// share_ring_partners' step_over_darts: a partner's runs separated by stretches its own
+  /// self-pair map lights (the darts in a bodice's bottom edge) are one waist. gcd val,
+  /// anonymised, up to interchangeable panels point F1 0.9491 → 0.9495, connectivity F1 0.944 →
+  /// 0.951; gc-mean 0.9532 → 0.9534, 0.953 → 0.957 (docs/RESULTS.md "Session 26").
+  bool ring_partner_darts = true;
   /// > 0: a pair is a candidate only when the chance that its two panels' labels (stage 1's
   /// probabilities) form a pair of labels sewn together in the training data
   /// (label_pair_plausibility) is at least this: no left sleeve sewn to a right sleeve, no collar
@@ -469,11 +477,14 @@ int ring_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<
 /// ones added. Values are the strongest readings over the members (partner side) and over the
 /// row's partners (member side); the pairs' probability is the chance that the partner connects to
 /// any member, 1 − Π(1 − c). Which member takes which stretch is, as the ring, one of the equally
-/// right choices. Returns the number of rows shared out.
+/// right choices. `step_over_darts`: a partner's other runs join its longest one, in loop order,
+/// where the stretch between them is a dart — most of it lit by the partner's own self-pair map
+/// (evidence with panel_a = panel_b), at most 40 % of its outline; the dart's samples go to no
+/// member and the waist's length counts its sewn samples only. Returns the number of rows shared out.
 int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<InterchangeableRing>& rings,
                         const std::vector<Boundary>& boundaries, const std::vector<std::vector<double>>& connectivity,
                         const std::vector<std::vector<double>>& corners, double threshold, double min_run_cm,
-                        double max_length_ratio = 1.6, double link_cm = 3.0);
+                        double max_length_ratio = 1.6, double link_cm = 3.0, bool step_over_darts = true);
 
 /// Mirror twins: a sleeve's front and back halves (or a left and a right piece) have nearly the
 /// same outline, and the seam net cannot tell which of the two an armhole belongs to: both pairs
