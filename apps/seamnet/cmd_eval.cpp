@@ -163,6 +163,9 @@ void register_eval(CLI::App& app) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   st->add_flag("--by-labels", a->by_labels,
                "also print the point samples per pair of ground-truth panel labels (from the files' names), up to interchangeable panels");
+  st->add_flag("--by-names", a->eval.by_names,
+               "also print the point samples per pair of panel-name kinds (GarmentCode names without side and "
+               "front/back: sl_cuff_skirt, collar_back, torso), up to interchangeable panels; with --json, per garment too");
   st->add_flag("--oracle-labels", a->oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");
   add_predictor_flags(*st, a->flags);
   st->add_option("--models", a->models, "folder with topology.pt and seam.pt (without --oracle; default: the shipped models, as for predict)");
@@ -217,6 +220,7 @@ void register_eval(CLI::App& app) {
     std::cout << "cluster matcher: " << (po.matcher_model.empty() ? std::string("geometric") : po.matcher_model) << "\n"
               << format_stitch_scores(r);
     if (a->by_labels) std::cout << format_by_labels(r);
+    if (a->eval.by_names) std::cout << format_by_names(r);
     if (!a->json_out.empty()) write_file_atomic(a->json_out, stitch_scores_json(r).dump(2) + "\n");
   });
   register_eval_topology(*eval);

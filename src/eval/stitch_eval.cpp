@@ -27,7 +27,72 @@ void add_by_labels(LabelTally& to, const LabelTally& from) {
   }
 }
 
+void add_by_names(StitchEvalResult::NameTally& to, const StitchEvalResult::NameTally& from) {
+  for (const auto& [key, v] : from) {
+    std::array<long, 4>& t = to[key];
+    for (size_t k = 0; k < 4; ++k) t[k] += v[k];
+  }
+}
+
+// The loss table of `tally` (keys named by `name`), rows ordered by the samples they lose.
+template <typename Key, typename Name>
+std::string format_tally(const std::map<Key, std::array<long, 4>>& tally, const char* what, const char* column,
+                         Name name, int rows) {
+  long gt_total = 0, pred_total = 0;
+  for (const auto& [key, v] : tally) gt_total += v[0], pred_total += v[2];
+  std::vector<std::pair<long, Key>> order;
+  for (const auto& [key, v] : tally) order.push_back({(v[0] - v[1]) + (v[2] - v[3]), key});
+  std::sort(order.begin(), order.end(),
+            [](const auto& x, const auto& y) { return x.first > y.first || (x.first == y.first && x.second < y.second); });
+  std::string out;
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "by %s, up to interchangeable panels (%ld GT / %ld predicted samples):\n"
+                "  %-32s %9s %7s %8s %9s %7s %8s\n",
+                what, gt_total, pred_total, column, "GT", "recall", "missed%", "predicted", "prec.", "wrong%");
+  out += buf;
+  int shown = 0;
+  for (const auto& [lost, key] : order) {
+    if (shown++ >= rows) break;
+    const std::array<long, 4>& v = tally.at(key);
+    const std::string pair = name(key.first) + " - " + name(key.second);
+    std::snprintf(buf, sizeof buf, "  %-32s %9ld %7.4f %8.2f %9ld %7.4f %8.2f\n", pair.c_str(), v[0],
+                  v[0] ? static_cast<double>(v[1]) / v[0] : 1.0, gt_total ? 100.0 * (v[0] - v[1]) / gt_total : 0.0,
+                  v[2], v[2] ? static_cast<double>(v[3]) / v[2] : 1.0,
+                  pred_total ? 100.0 * (v[2] - v[3]) / pred_total : 0.0);
+    out += buf;
+  }
+  return out;
+}
+
+Json tally_json(const StitchEvalResult::NameTally& tally) {
+  Json out = Json::array();
+  for (const auto& [key, v] : tally)
+    out.push_back({{"names", {key.first, key.second}}, {"gt_samples", v[0]}, {"gt_right", v[1]},
+                   {"predicted_samples", v[2]}, {"predicted_right", v[3]}});
+  return out;
+}
+
 }  // namespace
+
+std::string panel_name_kind(const std::string& name) {
+  std::vector<std::string> tokens;
+  size_t from = 0;
+  while (from <= name.size()) {
+    const size_t at = std::min(name.find('_', from), name.size());
+    if (at > from) tokens.push_back(name.substr(from, at - from));
+    from = at + 1;
+  }
+  std::vector<std::string> kept;
+  for (const std::string& t : tokens)
+    if (t != "left" && t != "right" && t != "l" && t != "r") kept.push_back(t == "ftorso" || t == "btorso" ? "torso" : t);
+  while (kept.size() > 1 && (kept.back() == "f" || kept.back() == "b" ||
+                             kept.back().find_first_not_of("0123456789") == std::string::npos))
+    kept.pop_back();
+  std::string out;
+  for (const std::string& t : kept) out += (out.empty() ? "" : "_") + t;
+  return out.empty() ? name : out;
+}
 
 std::vector<std::string> list_pattern_files(const std::string& dir, const std::vector<std::string>& ids) {
   namespace fs = std::filesystem;
@@ -60,12 +125,13 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
     for (size_t i = next++; i < files.size(); i = next++) {
       try {
         Pattern truth = load_pattern(files[i]);
+        const std::vector<Panel> named = options.by_names ? truth.panels : std::vector<Panel>();
         std::vector<int> labels;
         for (int k = 0; k < static_cast<int>(truth.panels.size()); ++k) labels.push_back(label_from_name(truth, k));
+        std::vector<int> order;  // anonymised panel k is the file's panel order[k]
         if (options.anonymise_seed >= 0) {
           const uint64_t h = anonymise_seed_for_file(static_cast<uint64_t>(options.anonymise_seed),
                                                      std::filesystem::path(files[i]).filename().string());
-          std::vector<int> order;
           truth = anonymised(truth, h, &order);
           std::vector<int> shuffled;
           for (int k : order) shuffled.push_back(labels[static_cast<size_t>(k)]);
@@ -95,6 +161,29 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
         const StitchCounts cl =
             evaluate_stitches(bs, gt, perm.empty() ? pred : permute_seams(pred, perm, canon), with_labels);
         add_by_labels(parts[t].by_labels, cl.by_labels);
+        if (options.by_names) {
+          // The same scoring with the panels' name kinds as labels (indices into `kinds`).
+          std::vector<std::string> kinds;
+          StitchMetricsOptions with_kinds = options.metrics;
+          for (const Panel& panel : named) {
+            const std::string kind = panel_name_kind(panel.name);
+            const auto at = std::find(kinds.begin(), kinds.end(), kind);
+            with_kinds.panel_labels.push_back(static_cast<int>(at - kinds.begin()));
+            if (at == kinds.end()) kinds.push_back(kind);
+          }
+          if (!order.empty()) {
+            std::vector<int> shuffled;
+            for (int k : order) shuffled.push_back(with_kinds.panel_labels[static_cast<size_t>(k)]);
+            with_kinds.panel_labels = std::move(shuffled);
+          }
+          const StitchCounts ck =
+              evaluate_stitches(bs, gt, perm.empty() ? pred : permute_seams(pred, perm, canon), with_kinds);
+          StitchEvalResult::NameTally mine;
+          for (const auto& [key, v] : ck.by_labels)
+            mine[{kinds[static_cast<size_t>(key.first)], kinds[static_cast<size_t>(key.second)]}] = v;
+          add_by_names(parts[t].by_names, mine);
+          parts[t].per_garment_by_names.emplace_back(files[i], std::move(mine));
+        }
         parts[t].per_garment_f1_interchangeable.emplace_back(files[i], score(ci).point_f1);
         if (*std::max_element(group.begin(), group.end()) + 1 < static_cast<int>(group.size()))
           ++parts[t].garments_with_congruent;
@@ -119,6 +208,9 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
     out.counts.add(p.counts);
     out.counts_interchangeable.add(p.counts_interchangeable);
     add_by_labels(out.by_labels, p.by_labels);
+    add_by_names(out.by_names, p.by_names);
+    out.per_garment_by_names.insert(out.per_garment_by_names.end(), p.per_garment_by_names.begin(),
+                                    p.per_garment_by_names.end());
     out.garments_with_congruent += p.garments_with_congruent;
     out.garments_renamed += p.garments_renamed;
     out.patterns += p.patterns;
@@ -162,31 +254,13 @@ std::string format_stitch_scores(const StitchEvalResult& r) {
 }
 
 std::string format_by_labels(const StitchEvalResult& r, int rows) {
-  long gt_total = 0, pred_total = 0;
-  for (const auto& [key, v] : r.by_labels) gt_total += v[0], pred_total += v[2];
-  std::vector<std::pair<long, std::pair<int, int>>> order;
-  for (const auto& [key, v] : r.by_labels) order.push_back({(v[0] - v[1]) + (v[2] - v[3]), key});
-  std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first || (x.first == y.first && x.second < y.second); });
-  auto name = [](int label) { return label < 0 ? "unknown" : label_name(label); };
-  std::string out;
-  char buf[256];
-  std::snprintf(buf, sizeof buf,
-                "by ground-truth panel labels, up to interchangeable panels (%ld GT / %ld predicted samples):\n"
-                "  %-24s %9s %7s %8s %9s %7s %8s\n",
-                gt_total, pred_total, "labels", "GT", "recall", "missed%", "predicted", "prec.", "wrong%");
-  out += buf;
-  int shown = 0;
-  for (const auto& [lost, key] : order) {
-    if (shown++ >= rows) break;
-    const std::array<long, 4>& v = r.by_labels.at(key);
-    const std::string pair = std::string(name(key.first)) + " - " + name(key.second);
-    std::snprintf(buf, sizeof buf, "  %-24s %9ld %7.4f %8.2f %9ld %7.4f %8.2f\n", pair.c_str(), v[0],
-                  v[0] ? static_cast<double>(v[1]) / v[0] : 1.0, gt_total ? 100.0 * (v[0] - v[1]) / gt_total : 0.0,
-                  v[2], v[2] ? static_cast<double>(v[3]) / v[2] : 1.0,
-                  pred_total ? 100.0 * (v[2] - v[3]) / pred_total : 0.0);
-    out += buf;
-  }
-  return out;
+  return format_tally(
+      r.by_labels, "ground-truth panel labels", "labels",
+      [](int label) { return std::string(label < 0 ? "unknown" : label_name(label)); }, rows);
+}
+
+std::string format_by_names(const StitchEvalResult& r, int rows) {
+  return format_tally(r.by_names, "panel-name kinds", "names", [](const std::string& n) { return n; }, rows);
 }
 
 Json stitch_scores_json(const StitchEvalResult& r) {
@@ -223,6 +297,12 @@ Json stitch_scores_json(const StitchEvalResult& r) {
     bl.push_back({{"labels", {key.first < 0 ? "unknown" : label_name(key.first), key.second < 0 ? "unknown" : label_name(key.second)}},
                   {"gt_samples", v[0]}, {"gt_right", v[1]}, {"predicted_samples", v[2]}, {"predicted_right", v[3]}});
   j["by_labels_interchangeable"] = bl;
+  if (!r.by_names.empty() || !r.per_garment_by_names.empty()) {
+    j["by_names_interchangeable"] = tally_json(r.by_names);
+    Json per = Json::object();
+    for (const auto& [f, tally] : r.per_garment_by_names) per[f] = tally_json(tally);
+    j["garments_by_names"] = per;
+  }
   return j;
 }
 

@@ -30,6 +30,12 @@ struct StitchEvalResult {
   /// the files' panel names before any anonymising; −1 where a name gives none): where the
   /// remaining loss lies (StitchCounts::by_labels).
   std::map<std::pair<int, int>, std::array<long, 4>> by_labels;
+  /// With StitchEvalOptions::by_names: the same samples per pair of panel-name kinds
+  /// (panel_name_kind of the files' names: "sl_cuff_skirt", "collar_back", "torso"), over all
+  /// garments and per garment (file → its pairs): which pieces of which garments lose.
+  using NameTally = std::map<std::pair<std::string, std::string>, std::array<long, 4>>;
+  NameTally by_names;
+  std::vector<std::pair<std::string, NameTally>> per_garment_by_names;
   int patterns = 0;
   std::vector<std::pair<std::string, std::string>> failures;  ///< file, message
   std::vector<std::pair<std::string, double>> per_garment_f1;  ///< file, point F1
@@ -58,7 +64,15 @@ struct StitchEvalOptions {
   /// with_split_vertices_merged), as held-out runs and CAD exports give it; scored against the
   /// file's own seams (positions are unchanged).
   bool merge_splits = false;
+  /// Also tally the samples per pair of panel-name kinds (StitchEvalResult::by_names).
+  bool by_names = false;
 };
+
+/// A GarmentCode panel name without its side and front/back marks and trailing numbers, the kind
+/// of piece it names: "left_sleeve_f" → "sleeve", "sl_right_cuff_skirt_b" → "sl_cuff_skirt",
+/// "pant_f_l" → "pant", "right_ftorso" → "torso", "skirt_panel_3" → "skirt_panel",
+/// "wb_front" → "wb_front". A diagnostic for ground-truth files; the predictor never sees names.
+std::string panel_name_kind(const std::string& name);
 
 /// Pattern files under `dir` (recursively), sorted; filtered by `ids` when given.
 std::vector<std::string> list_pattern_files(const std::string& dir, const std::vector<std::string>& ids = {});
@@ -66,6 +80,8 @@ std::vector<std::string> list_pattern_files(const std::string& dir, const std::v
 /// The by_labels table (up to interchangeable panels), label pairs ordered by the samples they lose
 /// (missed ground-truth samples + wrong predicted ones), at most `rows` of them.
 std::string format_by_labels(const StitchEvalResult& r, int rows = 30);
+/// The same for by_names.
+std::string format_by_names(const StitchEvalResult& r, int rows = 30);
 
 /// Evaluates `predictor` on every file. Ground truth from each file's stitches.
 StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& files, const SeamPredictor& predictor,
