@@ -511,7 +511,7 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
     auto self_reading = [&](int panel) {
       std::vector<float> out;
       for (const PairEvidence& e : evidence) {
-        if (e.panel_a != panel || e.panel_b != panel) continue;  // a self pair reads one side, a
+        if (e.panel_a != panel || e.panel_b != panel) continue;  // a self pair reads one side: a
         if (out.empty()) out.assign(e.a.prob.size(), 0.0f);
         if (out.size() != e.a.prob.size()) continue;
         for (size_t i = 0; i < out.size(); ++i) out[i] = std::max(out[i], e.a.prob[i]);
