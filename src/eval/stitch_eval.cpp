@@ -18,16 +18,9 @@
 namespace seamnet {
 namespace {
 
-using LabelTally = std::map<std::pair<int, int>, std::array<long, 4>>;
-
-void add_by_labels(LabelTally& to, const LabelTally& from) {
-  for (const auto& [key, v] : from) {
-    std::array<long, 4>& t = to[key];
-    for (size_t k = 0; k < 4; ++k) t[k] += v[k];
-  }
-}
-
-void add_by_names(StitchEvalResult::NameTally& to, const StitchEvalResult::NameTally& from) {
+// Adds one tally of point samples (by_labels, by_names) into another.
+template <typename Key>
+void add_tally(std::map<Key, std::array<long, 4>>& to, const std::map<Key, std::array<long, 4>>& from) {
   for (const auto& [key, v] : from) {
     std::array<long, 4>& t = to[key];
     for (size_t k = 0; k < 4; ++k) t[k] += v[k];
@@ -160,7 +153,7 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
         with_labels.panel_labels = labels;
         const StitchCounts cl =
             evaluate_stitches(bs, gt, perm.empty() ? pred : permute_seams(pred, perm, canon), with_labels);
-        add_by_labels(parts[t].by_labels, cl.by_labels);
+        add_tally(parts[t].by_labels, cl.by_labels);
         if (options.by_names) {
           // The same scoring with the panels' name kinds as labels (indices into `kinds`).
           std::vector<std::string> kinds;
@@ -181,7 +174,7 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
           StitchEvalResult::NameTally mine;
           for (const auto& [key, v] : ck.by_labels)
             mine[{kinds[static_cast<size_t>(key.first)], kinds[static_cast<size_t>(key.second)]}] = v;
-          add_by_names(parts[t].by_names, mine);
+          add_tally(parts[t].by_names, mine);
           parts[t].per_garment_by_names.emplace_back(files[i], std::move(mine));
         }
         parts[t].per_garment_f1_interchangeable.emplace_back(files[i], score(ci).point_f1);
@@ -207,8 +200,8 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
   for (const auto& p : parts) {
     out.counts.add(p.counts);
     out.counts_interchangeable.add(p.counts_interchangeable);
-    add_by_labels(out.by_labels, p.by_labels);
-    add_by_names(out.by_names, p.by_names);
+    add_tally(out.by_labels, p.by_labels);
+    add_tally(out.by_names, p.by_names);
     out.per_garment_by_names.insert(out.per_garment_by_names.end(), p.per_garment_by_names.begin(),
                                     p.per_garment_by_names.end());
     out.garments_with_congruent += p.garments_with_congruent;

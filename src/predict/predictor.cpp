@@ -503,8 +503,7 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
       std::vector<float> peak, member_peak;  // strongest reading over the members: partner side, member side
       const std::vector<double>* pos = nullptr;
       SampleRun run, member_run;
-      std::vector<char> lit;        // per sample of `run`: sewn (0: a dart's stretch the run steps over)
-      std::vector<double> along_cm;  // per sample of `run`: position on the partner's path (lit samples only)
+      std::vector<char> lit;  // per sample of `run`: sewn (0: a dart's stretch the run steps over)
       double length_cm = 0, any = 0;
     };
     // Per panel, its strongest self-pair reading (darts), for stepping over darts in a partner's run.
@@ -597,18 +596,8 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
         if ((i + P - before.first) % P >= before.count) lit[i] = 1;  // grown to a corner
       }
       q.lit.assign(q.run.count, 0);
-      q.along_cm.assign(q.run.count, 0.0);
-      double along = 0;
       size_t lit_count = 0;
-      for (size_t c = 0; c < q.run.count; ++c) {
-        const size_t i = (q.run.first + c) % P;
-        q.lit[c] = lit[i];
-        q.along_cm[c] = along;
-        if (lit[i]) {
-          along += spacing;
-          ++lit_count;
-        }
-      }
+      for (size_t c = 0; c < q.run.count; ++c) lit_count += q.lit[c] = lit[(q.run.first + c) % P];
       // The run the partner lights on the members is neither of their ring sides.
       const size_t m = mid_of(q.member_run);
       if (inside(ring.sides[0][0], m) || inside(ring.sides[0][1], m)) continue;
@@ -735,10 +724,12 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
           ms.position_cm = *member_pos[member];
           ms.prob.assign(S, 0.0f);
           size_t on_p = 0, on_m = 0;
+          double along = 0;  // along the partner's path: its sewn samples only (darts stepped over)
           for (size_t c = 0; c < q.run.count; ++c) {
             const size_t i = (q.run.first + c) % q.pos->size();
             if (!q.lit[c]) continue;  // a dart's stretch
-            const double x = lo + q.along_cm[c] + 0.5 * partner_spacing;
+            const double x = lo + along + 0.5 * partner_spacing;
+            along += partner_spacing;
             if (x >= m_lo && x < m_hi) {
               ps.prob[i] = q.peak[i];
               ++on_p;

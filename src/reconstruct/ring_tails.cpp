@@ -172,16 +172,18 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
   // once, each lying on the edge; false when anything else sews the edge.
   auto displaceable = [&](int h, int other, const BoundaryInterval& e, std::vector<size_t>* which) {
     const double L = boundaries[static_cast<size_t>(h)].length();
-    for (size_t k = 0; k < original; ++k) {
-      if (gone[k]) continue;
+    const BoundaryInterval grown{boundaries[static_cast<size_t>(h)].wrap(e.start_cm - tol), e.length_cm + 2 * tol};
+    for (size_t k = 0; k < seams.size(); ++k) {
+      if (k < original && gone[k]) continue;
       const Seam& d = seams[k];
       for (int side = 0; side < 2; ++side) {
         if (panel_of(d, side) != h) continue;
         const BoundaryInterval& iv = interval_of(d, side);
         if (interval_overlap(e, iv, L) <= options.max_sewn_share * e.length_cm) continue;
         const int x = panel_of(d, 1 - side);
-        const BoundaryInterval grown{boundaries[static_cast<size_t>(h)].wrap(e.start_cm - tol), e.length_cm + 2 * tol};
-        if (x == h || x == other || !copies(h, x) || interval_overlap(grown, iv, L) < iv.length_cm - 1e-6)
+        // Closures made here are never displaced; nor is a seam off the edge or to a non-copy.
+        if (k >= original || x == h || x == other || !copies(h, x) ||
+            interval_overlap(grown, iv, L) < iv.length_cm - 1e-6)
           return false;
         int between = 0;  // a tube: h and x sewn to each other more than once
         for (size_t m = 0; m < original; ++m) {
@@ -192,11 +194,6 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
         which->push_back(k);
       }
     }
-    for (size_t k = original; k < seams.size(); ++k)
-      for (int side = 0; side < 2; ++side)
-        if (panel_of(seams[k], side) == h &&
-            interval_overlap(e, interval_of(seams[k], side), L) > options.max_sewn_share * e.length_cm)
-          return false;
     return true;
   };
   int added = 0;
@@ -224,7 +221,8 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
                   boundaries[t2].loop_distance(end_position(s2, t2s, u2, boundaries), j2) > tol)
                 continue;
               const double p1 = end_position(s1, 1 - t1s, u1, boundaries), p2 = end_position(s2, 1 - t2s, u2, boundaries);
-              if (touching_seam(live(), h1, h2, p1, p2, boundaries, tol) >= 0) continue;  // closed already
+              const std::vector<Seam> now = live();
+              if (touching_seam(now, h1, h2, p1, p2, boundaries, tol) >= 0) continue;  // closed already
               BoundaryInterval e1, e2;
               bool f1 = false, f2 = false;
               if (!edge_leaving(s1, 1 - t1s, u1, boundaries, tol, &e1, &f1) ||
@@ -236,7 +234,6 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
               if (hi > options.max_edge_share * band) continue;
               // Free edges, or (displace_copies) edges sewn only to copies of their own panels.
               std::vector<size_t> displaced;
-              const std::vector<Seam> now = live();
               const bool free1 =
                   sewn_length(now, h1, e1, boundaries[h1].length()) <= options.max_sewn_share * e1.length_cm;
               const bool free2 =
