@@ -24,6 +24,7 @@ struct PredictorFlags {
   bool no_extend_corners = false;
   bool no_displace_copies = false;
   bool no_ring_darts = false;
+  bool no_twin_shares = false;
   double corner_reach_cm = -1;
   bool no_twin_candidates = false;
   bool no_sides_apart = false;

@@ -806,10 +806,84 @@ std::vector<std::vector<double>> real_vertices(const std::vector<raster::Canonic
   return out;
 }
 
+// Mean distance (cm) between neighbouring samples of a reading (1 without positions).
+double sample_spacing(const BoundaryEvidence& r) {
+  const size_t S = r.position_cm.size();
+  if (S < 2 || S != r.prob.size()) return 1.0;
+  return std::max(1e-6, (r.position_cm.back() - r.position_cm.front()) / static_cast<double>(S - 1));
+}
+
+// Length (cm) of the samples of a reading at or above the threshold.
+double lit_length(const BoundaryEvidence& r, double threshold) {
+  size_t on = 0;
+  for (float v : r.prob) on += v >= threshold;
+  return static_cast<double>(on) * sample_spacing(r);
+}
+
+enum class TwinShare { kNone, kRest, kSplit };
+
+// What the loser of a twin competition on panel `shared` keeps (TwinOptions::keep_remainder,
+// split_shared): the rest of its claim beyond the winner's stretch, when that is long enough to be a
+// seam of the loser's own lit length; or, where the winner's one stretch is as long as the two
+// twins' own lit lengths together (and longer than the winner's alone), a share of that stretch —
+// a one-piece waistband lit whole for the front and for the back skirt is cut in two at the length
+// of the front's waist, the cut's order the one the two readings support better.
+TwinShare share_twin_claim(PairEvidence& winner, PairEvidence& loser, int shared, const TwinOptions& o,
+                           bool may_split) {
+  if (!o.keep_remainder) return TwinShare::kNone;
+  const bool la = shared == loser.panel_a, wa = shared == winner.panel_a;
+  std::vector<float>& claim = la ? loser.a.prob : loser.b.prob;
+  std::vector<float>& taken = wa ? winner.a.prob : winner.b.prob;
+  const BoundaryEvidence& shared_side = la ? loser.a : loser.b;
+  const double spacing = sample_spacing(shared_side);
+  const double loser_own = lit_length(la ? loser.b : loser.a, 0.5);
+  const double winner_own = lit_length(wa ? winner.b : winner.a, 0.5);
+  const double taken_cm = lit_length(wa ? winner.a : winner.b, 0.5);
+  size_t rest = 0;
+  for (size_t k = 0; k < claim.size(); ++k) rest += claim[k] >= 0.5f && taken[k] < 0.5f;
+  const double rest_cm = static_cast<double>(rest) * spacing;
+  if (std::getenv("SEAMNET_DEBUG_EVIDENCE"))
+    std::fprintf(stderr, "  rest %.1f own %.1f taken %.1f winner own %.1f\n", rest_cm, loser_own, taken_cm, winner_own);
+  if (taken_cm < o.remainder_min_cm || loser_own <= 0) return TwinShare::kNone;
+  if (rest_cm >= o.remainder_min_cm && rest_cm >= loser_own / o.remainder_max_ratio &&
+      rest_cm <= loser_own * o.remainder_max_ratio) {
+    for (size_t k = 0; k < claim.size(); ++k)
+      if (taken[k] >= 0.5f) claim[k] = std::min(claim[k], 1.0f - taken[k]);
+    return TwinShare::kRest;
+  }
+  if (!o.split_shared || !may_split || winner_own <= 0 || winner_own > o.split_max_share * taken_cm ||
+      std::abs(winner_own + loser_own - taken_cm) > o.split_tolerance * taken_cm)
+    return TwinShare::kNone;
+  const std::vector<SampleRun> runs = runs_above(taken, 0.5, spacing, 0.0);
+  if (runs.size() != 1) return TwinShare::kNone;
+  const size_t S = taken.size(), len = runs[0].count;
+  const size_t head = static_cast<size_t>(std::lround(static_cast<double>(len) * winner_own / (winner_own + loser_own)));
+  if (head == 0 || head >= len) return TwinShare::kNone;
+  // Order A: the winner's share first along the run; order B: the loser's first.
+  auto at = [&](size_t i) { return (runs[0].first + i) % S; };
+  double a = 0, b = 0;
+  for (size_t i = 0; i < len; ++i) {
+    a += i < head ? taken[at(i)] : claim[at(i)];
+    b += i < len - head ? claim[at(i)] : taken[at(i)];
+  }
+  const bool winner_first = a >= b;
+  std::vector<float> mine(S, 0.0f);
+  for (size_t i = 0; i < len; ++i) {
+    const size_t k = at(i);
+    const bool winners = winner_first ? i < head : i >= len - head;
+    if (winners) continue;
+    mine[k] = std::max(claim[k], taken[k]);
+    taken[k] = 0.0f;
+  }
+  claim = std::move(mine);
+  return TwinShare::kSplit;
+}
+
 int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<double>& perimeter_cm,
                         const std::vector<double>& area_cm2, const std::vector<std::vector<double>>& vertices,
                         const Pattern& pattern, const std::vector<Boundary>& boundaries,
-                        const ReconstructOptions& reconstruct, const TwinOptions& o, const std::vector<int>& copies) {
+                        const ReconstructOptions& reconstruct, const TwinOptions& o, const std::vector<int>& copies,
+                        const std::vector<PairEvidence>* context, const std::vector<int>& labels) {
   if (evidence.size() < 2) return 0;
   SEAMNET_CHECK(perimeter_cm.size() == pattern.panels.size() && area_cm2.size() == pattern.panels.size() &&
                     vertices.size() == pattern.panels.size() && boundaries.size() == pattern.panels.size(),
@@ -868,6 +942,7 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
   struct Competition {
     size_t winner, loser;
     double decisiveness;
+    int shared;  // the panel both claim
   };
   std::vector<Competition> competitions;
   for (size_t x = 0; x < evidence.size(); ++x)
@@ -900,44 +975,67 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
                    clockwise[static_cast<size_t>(q)] == cw_p;
           };
           const bool x_wins = copy_of_p(qx) != copy_of_p(qy) ? !copy_of_p(qx) : cw_x == cw_p;
-          competitions.push_back({x_wins ? x : y, x_wins ? y : x, 2.0});
+          competitions.push_back({x_wins ? x : y, x_wins ? y : x, 2.0, p});
           continue;
         }
         const double mx = score(x), my = score(y);
         if (mx < 0 || my < 0 || std::min(mx, my) > o.exact || std::abs(mx - my) < o.margin) continue;
-        competitions.push_back({mx > my ? y : x, mx > my ? x : y, std::abs(mx - my)});
+        competitions.push_back({mx > my ? y : x, mx > my ? x : y, std::abs(mx - my), p});
       }
     }
   std::stable_sort(competitions.begin(), competitions.end(),
                    [](const Competition& u, const Competition& v) { return u.decisiveness > v.decisiveness; });
   // A competition counts only while neither side has been dropped: the winner of an earlier, more
   // decisive one might be the loser here, and its loser no longer claims anything.
-  std::vector<bool> dropped(evidence.size(), false);
+  std::vector<bool> dropped(evidence.size(), false), trimmed(evidence.size(), false);
   int count = 0;
   for (const Competition& c : competitions) {
-    if (dropped[c.winner] || dropped[c.loser]) continue;
-    dropped[c.loser] = true;
+    if (dropped[c.winner] || dropped[c.loser] || trimmed[c.loser]) continue;
     ++count;
+    if (std::getenv("SEAMNET_DEBUG_EVIDENCE"))
+      std::fprintf(stderr, "twin: %d-%d beats %d-%d on %d (%.3f)\n", evidence[c.winner].panel_a, evidence[c.winner].panel_b,
+                   evidence[c.loser].panel_a, evidence[c.loser].panel_b, c.shared, c.decisiveness);
+    // Does another pair claim most of the loser's own side? (Its twin's band half, gathered onto
+    // the other skirt half: the loser is that pair's rival, not a second part of this seam.)
+    const PairEvidence& l = evidence[c.loser];
+    const int own = partner(l, c.shared);
+    const std::vector<float>& own_reading = reading(l, own);
+    auto claims_own = [&](const PairEvidence& e) {
+      if (e.panel_a == e.panel_b || (e.panel_a != own && e.panel_b != own)) return false;
+      if (std::minmax(e.panel_a, e.panel_b) == std::minmax(l.panel_a, l.panel_b)) return false;
+      const std::vector<float>& r = reading(e, own);
+      size_t mine = 0, both = 0;
+      for (size_t i = 0; i < r.size() && i < own_reading.size(); ++i) {
+        mine += own_reading[i] >= 0.5f;
+        both += own_reading[i] >= 0.5f && r[i] >= 0.5f;
+      }
+      return mine > 0 && 2 * both >= mine;
+    };
+    bool elsewhere = false;
+    for (size_t k = 0; k < evidence.size() && !elsewhere; ++k) elsewhere = !dropped[k] && claims_own(evidence[k]);
+    if (context)
+      for (const PairEvidence& e : *context) elsewhere = elsewhere || claims_own(e);
+    // Split only a waistband (stage 1's label): a bodice's neckline lit for both collar halves is
+    // no waist shared by two halves.
+    const bool band = static_cast<size_t>(c.shared) < labels.size() &&
+                      labels[static_cast<size_t>(c.shared)] == static_cast<int>(PanelLabel::kWaistband);
+    switch (share_twin_claim(evidence[c.winner], evidence[c.loser], c.shared, o, band && !elsewhere)) {
+      case TwinShare::kNone:
+        dropped[c.loser] = true;
+        break;
+      case TwinShare::kRest:
+        trimmed[c.loser] = true;
+        break;
+      case TwinShare::kSplit:
+        trimmed[c.loser] = trimmed[c.winner] = true;
+        break;
+    }
   }
   std::vector<PairEvidence> kept;
   for (size_t k = 0; k < evidence.size(); ++k)
     if (!dropped[k]) kept.push_back(std::move(evidence[k]));
   evidence = std::move(kept);
   return count;
-}
-
-// Mean distance (cm) between neighbouring samples of a reading (1 without positions).
-double sample_spacing(const BoundaryEvidence& r) {
-  const size_t S = r.position_cm.size();
-  if (S < 2 || S != r.prob.size()) return 1.0;
-  return std::max(1e-6, (r.position_cm.back() - r.position_cm.front()) / static_cast<double>(S - 1));
-}
-
-// Length (cm) of the samples of a reading at or above the threshold.
-double lit_length(const BoundaryEvidence& r, double threshold) {
-  size_t on = 0;
-  for (float v : r.prob) on += v >= threshold;
-  return static_cast<double>(on) * sample_spacing(r);
 }
 
 // The separate stretches ("slots") of a partner's boundary that congruent copies claim — one V cut
@@ -1385,6 +1483,15 @@ int take_twin_places(std::vector<PairEvidence>& evidence, std::vector<PairEviden
       resolve(duel);
       if (duel.size() == 1 && duel[0].panel_a == t.panel_a && duel[0].panel_b == t.panel_b) {
         *it = std::move(t);
+        ++count;
+        break;
+      }
+      // Both left, one with the other's stretch cleared (TwinOptions::keep_remainder): the loser
+      // keeps the rest of its claim, beside the winner.
+      auto changed = [](const PairEvidence& x, const PairEvidence& y) { return x.a.prob != y.a.prob || x.b.prob != y.b.prob; };
+      if (duel.size() == 2 && (changed(duel[0], *it) || changed(duel[1], t))) {
+        *it = std::move(duel[0]);
+        evidence.push_back(std::move(duel[1]));
         ++count;
         break;
       }
@@ -2263,11 +2370,14 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     twins.by_loop_direction &= loops;
     const std::vector<std::vector<double>> vertices = real_vertices(canon, options_.twins.vertex_turn_deg);
     const std::vector<int> copies = options_.tubes_by_loop_direction ? interchangeable : std::vector<int>();
-    resolve_twin_claims(evidence, perimeter, area, vertices, pattern, boundaries, options_.reconstruct, twins, copies);
+    resolve_twin_claims(evidence, perimeter, area, vertices, pattern, boundaries, options_.reconstruct, twins, copies,
+                        nullptr, out.labels);
     take_twin_places(evidence, std::move(twin_added), twin_sources, [&](std::vector<PairEvidence>& duel) {
-      resolve_twin_claims(duel, perimeter, area, vertices, pattern, boundaries, options_.reconstruct, twins, copies);
+      resolve_twin_claims(duel, perimeter, area, vertices, pattern, boundaries, options_.reconstruct, twins, copies,
+                          &evidence, out.labels);
     });
   }
+  debug_dump("twins", evidence, pattern, options_.reconstruct.threshold);
   if (options_.exclusive_samples && options_.consistent_rounds > 0)
     keep_consistent_per_sample(evidence, static_cast<int>(n), options_.reconstruct.threshold,
                                options_.consistent_keep_fraction, options_.consistent_rounds);

@@ -281,6 +281,20 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   check predict-batch 0 "$BIN" predict "$DATA/gc" -o "$TMP/batch" --svg -j 2 -q
   [ "$(ls "$TMP"/batch/*_stitched.json 2>/dev/null | wc -l)" -eq 2 ] && [ "$(ls "$TMP"/batch/*_stitched.svg 2>/dev/null | wc -l)" -eq 2 ] \
     && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL predict-batch: expected 2 JSON + 2 SVG"; }
+  # The README's quick start: the example skirt comes out whole — dart, both side seams, the
+  # waistband's ends, and the one-piece band shared between the front's and the back's waist
+  # (TwinOptions::split_shared), with the SVG drawn.
+  EXAMPLE="$DATA/../../examples/skirt.json"
+  check predict-example 0 "$BIN" predict "$EXAMPLE" -o "$TMP/example.json" --svg "$TMP/example.svg"
+  expect_output predict-example "3 panels, 6 candidate pairs, 7 seams"
+  [ -s "$TMP/example.svg" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL predict-example: no SVG"; }
+  check info-example 0 "$BIN" info "$TMP/example.json"
+  expect_output info-example "front [0.00 +32.00 cm] <-> wb"
+  expect_output info-example "back [91.02 +14.00 cm] <-> wb"
+  expect_output info-example "back [129.35 +14.00 cm] <-> wb"
+  # Without the shares the front takes the whole band and the back's waist stays unsewn.
+  check predict-example-no-shares 0 "$BIN" predict "$EXAMPLE" -o "$TMP/example_ns.json" --no-twin-shares
+  expect_output predict-example-no-shares "3 panels, 6 candidate pairs, 5 seams"
   # Every real DXF-AAMA/ASTM export of the shared data gets stitches and a picture (skipped without it).
   SHARED_DXF="$DATA/../../../shared/data/dxf"
   if [ -d "$SHARED_DXF" ]; then

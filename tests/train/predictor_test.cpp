@@ -1100,6 +1100,103 @@ TEST(ResolveTwinClaims, TwinsDrawnFromOppositeFacesAreDecidedByLoopDirection) {
   EXPECT_EQ(longer.evidence[0].panel_b, 2);
 }
 
+TEST(ResolveTwinClaims, TheLoserKeepsTheRestOfItsClaimWhenItIsASeamOfItsOwnLength) {
+  // Q1 (clockwise) loses P to Q2 by loop direction, but claims [0, 40] of P where Q2 claims
+  // [0, 20]: the rest [20, 40] is as long as Q1's own lit top edge (20 cm), so Q1 keeps it — a
+  // waistband whose front half the front takes and whose back half only the back claims.
+  const ReconstructOptions ro = PredictorOptions().reconstruct;
+  auto make = [](double q1_to) {
+    TwinCase c = twin_case(20.0);
+    c.pattern.panels[1] = testing_patterns::rect("q1", 0, 0, 20, 10, /*clockwise=*/true);
+    c.boundaries = make_boundaries(c.pattern);
+    c.evidence[0].a = stretch(100, 0, q1_to);
+    return c;
+  };
+  TwinCase c = make(40);
+  EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro), 1);
+  ASSERT_EQ(c.evidence.size(), 2u);
+  const PairEvidence& q1 = c.evidence[0].panel_b == 1 ? c.evidence[0] : c.evidence[1];
+  const PairEvidence& q2 = c.evidence[0].panel_b == 1 ? c.evidence[1] : c.evidence[0];
+  ASSERT_EQ(q1.panel_b, 1);
+  for (size_t k = 0; k < q1.a.prob.size(); ++k) {
+    const double x = q1.a.position_cm[k];
+    EXPECT_EQ(q1.a.prob[k] >= 0.5f, x > 20 + 1e-9 && x <= 40 + 1e-9) << x;  // Q2's stretch cleared
+    EXPECT_EQ(q2.a.prob[k] >= 0.5f, x <= 20 + 1e-9) << x;                    // the winner untouched
+  }
+  // A rest shorter than remainder_min_cm (4 cm), or one far longer than Q1's own side (60 cm
+  // against 20), is no seam of Q1's: the loser is dropped, as without keep_remainder.
+  TwinOptions off;
+  off.keep_remainder = false;
+  for (auto [to, options] : std::vector<std::pair<double, TwinOptions>>{{24, {}}, {80, {}}, {40, off}}) {
+    TwinCase d = make(to);
+    EXPECT_EQ(resolve_twin_claims(d.evidence, d.perimeter, d.area, d.vertices, d.pattern, d.boundaries, ro, options), 1);
+    ASSERT_EQ(d.evidence.size(), 1u) << to;
+    EXPECT_EQ(d.evidence[0].panel_b, 2);
+  }
+}
+
+TEST(ResolveTwinClaims, TwinsSplitAStretchAsLongAsTheirTwoSidesTogether) {
+  // Both twins light [0, 40] of P (a one-piece waistband lit whole for a skirt's front and back),
+  // each with a 20 cm side of its own: Q2 (the winner by loop direction) keeps 20 cm of it, Q1 the
+  // other 20 — the end Q1 reads more strongly.
+  const ReconstructOptions ro = PredictorOptions().reconstruct;
+  auto make = [] {
+    TwinCase c = twin_case(20.0);
+    c.pattern.panels[1] = testing_patterns::rect("q1", 0, 0, 20, 10, /*clockwise=*/true);
+    c.boundaries = make_boundaries(c.pattern);
+    for (PairEvidence& e : c.evidence) {
+      e.a = stretch(100, 0, 40);
+      if (e.panel_b == 1)
+        for (size_t k = 0; k < e.a.prob.size(); ++k)
+          if (e.a.position_cm[k] < 20 - 1e-9) e.a.prob[k] = 0.6f;
+    }
+    return c;
+  };
+  using L = PanelLabel;
+  const std::vector<int> band = {static_cast<int>(L::kWaistband), static_cast<int>(L::kBackSkirt),
+                                 static_cast<int>(L::kFrontSkirt)};
+  auto resolve = [&](TwinCase& t, const TwinOptions& o, const std::vector<int>& labels,
+                     const std::vector<PairEvidence>* context = nullptr) {
+    return resolve_twin_claims(t.evidence, t.perimeter, t.area, t.vertices, t.pattern, t.boundaries, ro, o, {},
+                               context, labels);
+  };
+  TwinCase c = make();
+  EXPECT_EQ(resolve(c, {}, band), 1);
+  ASSERT_EQ(c.evidence.size(), 2u);
+  const PairEvidence& q1 = c.evidence[0].panel_b == 1 ? c.evidence[0] : c.evidence[1];
+  const PairEvidence& q2 = c.evidence[0].panel_b == 1 ? c.evidence[1] : c.evidence[0];
+  double q1_cm = 0, q2_cm = 0;
+  for (size_t k = 0; k < q1.a.prob.size(); ++k) {
+    const double x = q1.a.position_cm[k];
+    EXPECT_FALSE(q1.a.prob[k] >= 0.5f && q2.a.prob[k] >= 0.5f) << x;  // no sample in both
+    if (q1.a.prob[k] >= 0.5f) EXPECT_GT(x, 19.9) << x;
+    if (q2.a.prob[k] >= 0.5f) EXPECT_LT(x, 20.1) << x;
+    q1_cm += (q1.a.prob[k] >= 0.5f) * 0.5;
+    q2_cm += (q2.a.prob[k] >= 0.5f) * 0.5;
+  }
+  EXPECT_NEAR(q1_cm, 20, 1.0);
+  EXPECT_NEAR(q2_cm, 20, 1.0);
+  // The loser is dropped instead without split_shared; where P is no waistband (a bodice's neckline
+  // lit for both collar halves) or no labels are given; where another pair claims Q1's own side
+  // (Q1 a band half gathered onto the other skirt half, here in the context, as for a made pair's
+  // duel); and where the stretch is far longer than the two sides (Q1's unlit but for 5 cm).
+  TwinOptions off;
+  off.split_shared = false;
+  std::vector<int> bodice = band;
+  bodice[0] = static_cast<int>(L::kFrontBodice);
+  const std::vector<PairEvidence> other = {{3, 1, stretch(40, 0, 20), stretch(60, 30, 50), 0.9}};
+  TwinCase shorter = make();
+  for (PairEvidence& x : shorter.evidence)
+    if (x.panel_b == 1) x.b = stretch(60, 30, 35);
+  for (auto [t, o, labels, context] : std::vector<std::tuple<TwinCase, TwinOptions, std::vector<int>, const std::vector<PairEvidence>*>>{
+           {make(), off, band, nullptr}, {make(), {}, bodice, nullptr}, {make(), {}, {}, nullptr},
+           {make(), {}, band, &other}, {shorter, {}, band, nullptr}}) {
+    EXPECT_EQ(resolve(t, o, labels, context), 1);
+    ASSERT_EQ(t.evidence.size(), 1u);
+    EXPECT_EQ(t.evidence[0].panel_b, 2);
+  }
+}
+
 TEST(AddTwinCandidates, TheOppositelyDrawnTwinOfAPartnerBecomesACandidate) {
   // 0 front bodice (ccw), 1 front skirt (ccw), 2 back skirt (cw, the twin of 1), 3 back bodice (cw,
   // 0's twin if bodices had twins), 4 a sleeve (cw) as large as the skirts: stage 1 sews the front
@@ -1153,6 +1250,8 @@ TEST(TakeTwinPlaces, AMadePairReplacesItsSourceOnlyWhereItWinsAndIsAsStrong) {
   auto keep_made = [](std::vector<PairEvidence>& duel) { duel.erase(duel.begin()); };
   auto keep_source = [](std::vector<PairEvidence>& duel) { duel.pop_back(); };
   auto keep_both = [](std::vector<PairEvidence>&) {};
+  // Both kept, the source's claim trimmed (TwinOptions::keep_remainder): the made pair joins it.
+  auto trim_source = [](std::vector<PairEvidence>& duel) { duel[0].a.prob[3] = 0.0f; };
   for (auto& [resolve, replaced] : std::vector<std::pair<std::function<void(std::vector<PairEvidence>&)>, bool>>{
            {keep_made, true}, {keep_source, false}, {keep_both, false}}) {
     std::vector<PairEvidence> ev = evidence;
@@ -1160,6 +1259,15 @@ TEST(TakeTwinPlaces, AMadePairReplacesItsSourceOnlyWhereItWinsAndIsAsStrong) {
     ASSERT_EQ(ev.size(), 2u);
     EXPECT_EQ(ev[0].panel_b, replaced ? 1 : 2);
     EXPECT_EQ(ev[1].panel_a, 3);
+  }
+  {
+    std::vector<PairEvidence> ev = evidence;
+    EXPECT_EQ(take_twin_places(ev, {made}, sources, trim_source), 1);
+    ASSERT_EQ(ev.size(), 3u);
+    EXPECT_EQ(ev[0].panel_b, 2);
+    EXPECT_EQ(ev[0].a.prob[3], 0.0f);
+    EXPECT_EQ(ev[1].panel_a, 3);
+    EXPECT_EQ(ev[2].panel_b, 1);
   }
   // A made pair with under half the source's samples on panel 0 does not even meet it.
   const PairEvidence weak{0, 1, reading({0.8f, 0.1f, 0.1f, 0.1f}), reading({0.8f, 0.8f}), 0.95};

@@ -68,6 +68,21 @@ struct TwinOptions {
   /// anonymised, up to interchangeable panels: 0.03 / 0.06 / 0.10 / 0.15 / 0.25 / 0.5 / 1.0 gave
   /// point F1 0.9225 / 0.9251 / 0.9256 / 0.9260 / 0.9268 / 0.9264 / 0.9256 (docs/RESULTS.md "Session 13").
   double loop_tolerance = 0.25;
+  /// The loser of a competition keeps what it claims beyond the winner's stretch (the winner's
+  /// samples cleared from its reading) when the winner's claim and that rest are each at least
+  /// `remainder_min_cm` long and the rest is within `remainder_max_ratio` × of the loser's lit
+  /// length on its own panel; otherwise it is dropped. A skirt's front and back (twins) both
+  /// claiming the waistband: the front takes its half, the back keeps the other.
+  bool keep_remainder = true;
+  double remainder_min_cm = 5.0;
+  double remainder_max_ratio = 1.5;
+  /// With keep_remainder, where the winner claims one stretch whose length is within
+  /// `split_tolerance` of the two twins' own lit lengths together, and the winner's own is at most
+  /// `split_max_share` of it, the stretch is cut in two at the winner's length and the loser gets
+  /// the other part (a one-piece waistband sewn to a skirt's front and back).
+  bool split_shared = true;
+  double split_tolerance = 0.15;
+  double split_max_share = 0.8;
 };
 
 /// How the predictor prepares a pattern for the networks. GarmentCode panels (the training data)
@@ -508,7 +523,8 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
                         const std::vector<double>& area_cm2, const std::vector<std::vector<double>>& vertices,
                         const Pattern& pattern, const std::vector<Boundary>& boundaries,
                         const ReconstructOptions& reconstruct, const TwinOptions& options = {},
-                        const std::vector<int>& copies = {});
+                        const std::vector<int>& copies = {}, const std::vector<PairEvidence>* context = nullptr,
+                        const std::vector<int>& labels = {});
 
 /// Interchangeable copies (raster::interchangeable_panels) have identical maps with every partner,
 /// so a partner q's claim on its side comes once per copy and exclusive samples would hand all of it
