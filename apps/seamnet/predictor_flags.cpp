@@ -44,6 +44,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-twin-shares", f.no_twin_shares,
                "drop a twin's whole claim when its twin wins it, instead of keeping what it claims beyond the winner's "
                "stretch or a share of a one-piece waistband (ablation)");
+  cmd.add_flag("--no-collar-lengths", f.no_collar_lengths,
+               "leave two collar pieces (not twins) claiming one neckline to exclusive samples instead of giving it to "
+               "the one whose length agrees (ablation)");
   cmd.add_flag("--no-loop-direction", f.no_loop_direction,
                "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding "
                "between twins, copies and front/back labels (ablation)");
@@ -145,6 +148,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.resolve_twins = !f.no_twins;
   po.twins.by_loop_direction = !f.no_loop_direction;
   po.twins.keep_remainder = !f.no_twin_shares;
+  po.twins.collar_lengths = !f.no_collar_lengths;
   po.copies_by_loop_direction = !f.no_loop_direction;
   po.labels_by_loop_direction = !f.no_loop_direction;
   po.ring_interchangeable = !f.no_ring;

@@ -939,6 +939,9 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
   for (const Boundary& b : boundaries) clockwise.push_back(b.is_clockwise());
   SEAMNET_CHECK(copies.empty() || copies.size() == boundaries.size(), "resolve_twin_claims: " << copies.size()
                                                                          << " copy groups for " << boundaries.size() << " panels");
+  auto is_collar = [&](int q) {
+    return static_cast<size_t>(q) < labels.size() && labels[static_cast<size_t>(q)] == static_cast<int>(PanelLabel::kCollar);
+  };
   struct Competition {
     size_t winner, loser;
     double decisiveness;
@@ -956,7 +959,11 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
         const bool cw_p = clockwise[static_cast<size_t>(p)], cw_x = clockwise[static_cast<size_t>(qx)],
                    cw_y = clockwise[static_cast<size_t>(qy)];
         const bool by_loop = o.by_loop_direction && cw_x != cw_y;
-        if (!twins(qx, qy, by_loop ? o.loop_tolerance : o.tolerance)) continue;
+        const bool twin = twins(qx, qy, by_loop ? o.loop_tolerance : o.tolerance);
+        // Two collar pieces that are no twins (a collar's front and its back): GarmentCode never
+        // gathers a collar or a hood, so their lengths decide too, with wider bounds.
+        const bool collars = !twin && o.collar_lengths && is_collar(qx) && is_collar(qy);
+        if (!twin && !collars) continue;
         const std::vector<float>&rx = reading(ex, p), &ry = reading(ey, p);
         SEAMNET_CHECK(rx.size() == ry.size(), "evidence of one panel read at different samples");
         size_t on_x = 0, on_y = 0, both = 0;
@@ -967,7 +974,7 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
         }
         const size_t smaller = std::min(on_x, on_y);
         if (smaller == 0 || static_cast<double>(both) < o.min_overlap * static_cast<double>(smaller)) continue;
-        if (by_loop) {  // decided before any length comparison
+        if (twin && by_loop) {  // decided before any length comparison
           // A copy of p (identical and drawn the same way) against a twin drawn the other way: the
           // halves of a tube (a cuff's front and back) are sewn to each other, not two fronts.
           auto copy_of_p = [&](int q) {
@@ -979,7 +986,8 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
           continue;
         }
         const double mx = score(x), my = score(y);
-        if (mx < 0 || my < 0 || std::min(mx, my) > o.exact || std::abs(mx - my) < o.margin) continue;
+        const double exact = twin ? o.exact : o.collar_exact, margin = twin ? o.margin : o.collar_margin;
+        if (mx < 0 || my < 0 || std::min(mx, my) > exact || std::abs(mx - my) < margin) continue;
         competitions.push_back({mx > my ? y : x, mx > my ? x : y, std::abs(mx - my), p});
       }
     }

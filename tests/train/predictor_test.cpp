@@ -1197,6 +1197,31 @@ TEST(ResolveTwinClaims, TwinsSplitAStretchAsLongAsTheirTwoSidesTogether) {
   }
 }
 
+TEST(ResolveTwinClaims, CollarPiecesThatAreNoTwinsAreDecidedByLength) {
+  // Q1's top edge (20 cm) and Q2's (30 cm) both claim P's 20 cm bottom: no twins (perimeters 60 and
+  // 80), but as collar pieces, never gathered in GarmentCode, the one whose length agrees wins.
+  using L = PanelLabel;
+  const ReconstructOptions ro = PredictorOptions().reconstruct;
+  const int collar = static_cast<int>(L::kCollar), bodice = static_cast<int>(L::kFrontBodice);
+  TwinCase c = twin_case(30.0);
+  EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro, {}, {},
+                                nullptr, {bodice, collar, collar}),
+            1);
+  ASSERT_EQ(c.evidence.size(), 1u);
+  EXPECT_EQ(c.evidence[0].panel_b, 1);
+  // Not when one of them is no collar, nor with collar_lengths off.
+  TwinOptions off;
+  off.collar_lengths = false;
+  for (auto [labels, o] : std::vector<std::pair<std::vector<int>, TwinOptions>>{
+           {{bodice, collar, static_cast<int>(L::kLeftSleeve)}, {}}, {{bodice, collar, collar}, off}}) {
+    TwinCase d = twin_case(30.0);
+    EXPECT_EQ(resolve_twin_claims(d.evidence, d.perimeter, d.area, d.vertices, d.pattern, d.boundaries, ro, o, {},
+                                  nullptr, labels),
+              0);
+    EXPECT_EQ(d.evidence.size(), 2u);
+  }
+}
+
 TEST(AddTwinCandidates, TheOppositelyDrawnTwinOfAPartnerBecomesACandidate) {
   // 0 front bodice (ccw), 1 front skirt (ccw), 2 back skirt (cw, the twin of 1), 3 back bodice (cw,
   // 0's twin if bodices had twins), 4 a sleeve (cw) as large as the skirts: stage 1 sews the front
