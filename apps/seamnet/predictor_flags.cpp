@@ -47,6 +47,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-collar-lengths", f.no_collar_lengths,
                "leave two collar pieces (not twins) claiming one neckline to exclusive samples instead of giving it to "
                "the one whose length agrees (ablation)");
+  cmd.add_flag("--no-collar-exchange", f.no_collar_exchange,
+               "keep collar pieces sewn each to the other's neckline with lengths that disagree, instead of exchanging "
+               "their partners where the lengths then agree (ablation)");
   cmd.add_flag("--no-loop-direction", f.no_loop_direction,
                "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding "
                "between twins, copies and front/back labels (ablation)");
@@ -149,6 +152,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.twins.by_loop_direction = !f.no_loop_direction;
   po.twins.keep_remainder = !f.no_twin_shares;
   po.twins.collar_lengths = !f.no_collar_lengths;
+  po.collar_exchange = !f.no_collar_exchange;
   po.copies_by_loop_direction = !f.no_loop_direction;
   po.labels_by_loop_direction = !f.no_loop_direction;
   po.ring_interchangeable = !f.no_ring;

@@ -26,6 +26,7 @@ struct PredictorFlags {
   bool no_ring_darts = false;
   bool no_twin_shares = false;
   bool no_collar_lengths = false;
+  bool no_collar_exchange = false;
   double corner_reach_cm = -1;
   bool no_twin_candidates = false;
   bool no_sides_apart = false;

@@ -879,6 +879,77 @@ TwinShare share_twin_claim(PairEvidence& winner, PairEvidence& loser, int shared
   return TwinShare::kSplit;
 }
 
+int exchange_collar_partners(std::vector<PairEvidence>& evidence, const std::vector<int>& labels,
+                             const std::vector<int>& groups, double mismatch, double agreement) {
+  // A collar: labelled so, or a copy (same group) of a panel labelled so — stage 1 may read one of
+  // two identical collar halves as something else.
+  std::vector<bool> is(labels.size(), false);
+  for (size_t p = 0; p < labels.size(); ++p) {
+    if (labels[p] != static_cast<int>(PanelLabel::kCollar)) continue;
+    is[p] = true;
+    if (groups.size() == labels.size())
+      for (size_t q = 0; q < labels.size(); ++q)
+        if (groups[q] == groups[p]) is[q] = true;
+  }
+  auto collar = [&](int p) { return p >= 0 && static_cast<size_t>(p) < is.size() && is[static_cast<size_t>(p)]; };
+  // Per pair: its collar side and its other side, or none (−1).
+  struct Side {
+    int collar = -1, other = -1;
+    double collar_cm = 0, other_cm = 0;
+  };
+  std::vector<Side> sides(evidence.size());
+  for (size_t k = 0; k < evidence.size(); ++k) {
+    const PairEvidence& e = evidence[k];
+    if (e.panel_a == e.panel_b || collar(e.panel_a) == collar(e.panel_b)) continue;
+    const bool a_is = collar(e.panel_a);
+    sides[k] = {a_is ? e.panel_a : e.panel_b, a_is ? e.panel_b : e.panel_a, lit_length(a_is ? e.a : e.b, 0.5),
+                lit_length(a_is ? e.b : e.a, 0.5)};
+  }
+  auto off = [](double x, double y) { return std::abs(x - y) / std::max({x, y, 1e-9}); };
+  struct Exchange {
+    size_t x, y;
+    double gain;
+  };
+  std::vector<Exchange> exchanges;
+  for (size_t x = 0; x < evidence.size(); ++x)
+    for (size_t y = x + 1; y < evidence.size(); ++y) {
+      const Side &u = sides[x], &v = sides[y];
+      if (u.collar < 0 || v.collar < 0 || u.collar == v.collar || u.other == v.other) continue;
+      if (u.collar_cm <= 0 || v.collar_cm <= 0) continue;
+      const double before = std::min(off(u.collar_cm, u.other_cm), off(v.collar_cm, v.other_cm));
+      const double after = std::max(off(u.collar_cm, v.other_cm), off(v.collar_cm, u.other_cm));
+      if (std::getenv("SEAMNET_DEBUG_EVIDENCE"))
+        std::fprintf(stderr, "collar pairs (%d,%d) (%d,%d): %.1f/%.1f %.1f/%.1f before %.3f after %.3f\n", u.collar, u.other,
+                     v.collar, v.other, u.collar_cm, u.other_cm, v.collar_cm, v.other_cm, before, after);
+      if (before >= mismatch && after <= agreement) exchanges.push_back({x, y, before - after});
+    }
+  std::stable_sort(exchanges.begin(), exchanges.end(), [](const Exchange& p, const Exchange& q) { return p.gain > q.gain; });
+  std::vector<bool> used(evidence.size(), false);
+  int count = 0;
+  for (const Exchange& c : exchanges) {
+    if (used[c.x] || used[c.y]) continue;
+    used[c.x] = used[c.y] = true;
+    // (collar u, other u) and (collar v, other v) become (collar u, other v) and (collar v, other u),
+    // each side keeping its own reading.
+    const PairEvidence ex = evidence[c.x], ey = evidence[c.y];
+    auto side_of = [](const PairEvidence& e, int p) -> const BoundaryEvidence& { return p == e.panel_a ? e.a : e.b; };
+    auto make = [&](const PairEvidence& from_collar, int collar_panel, const PairEvidence& from_other, int other_panel) {
+      PairEvidence e;
+      e.panel_a = std::min(collar_panel, other_panel);
+      e.panel_b = std::max(collar_panel, other_panel);
+      e.a = side_of(e.panel_a == collar_panel ? from_collar : from_other, e.panel_a);
+      e.b = side_of(e.panel_b == collar_panel ? from_collar : from_other, e.panel_b);
+      e.pair_probability = std::min(from_collar.pair_probability, from_other.pair_probability);
+      return e;
+    };
+    const Side &u = sides[c.x], &v = sides[c.y];
+    evidence[c.x] = make(ex, u.collar, ey, v.other);
+    evidence[c.y] = make(ey, v.collar, ex, u.other);
+    ++count;
+  }
+  return count;
+}
+
 int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<double>& perimeter_cm,
                         const std::vector<double>& area_cm2, const std::vector<std::vector<double>>& vertices,
                         const Pattern& pattern, const std::vector<Boundary>& boundaries,
@@ -2386,6 +2457,9 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     });
   }
   debug_dump("twins", evidence, pattern, options_.reconstruct.threshold);
+  if (options_.collar_exchange)
+    exchange_collar_partners(evidence, out.labels, interchangeable, options_.collar_exchange_mismatch,
+                             options_.collar_exchange_agreement);
   if (options_.exclusive_samples && options_.consistent_rounds > 0)
     keep_consistent_per_sample(evidence, static_cast<int>(n), options_.reconstruct.threshold,
                                options_.consistent_keep_fraction, options_.consistent_rounds);

@@ -1222,6 +1222,46 @@ TEST(ResolveTwinClaims, CollarPiecesThatAreNoTwinsAreDecidedByLength) {
   }
 }
 
+TEST(ExchangeCollarPartners, CollarPiecesSewnToEachOthersNecklinesAreExchanged) {
+  // 0 a front bodice (neckline lit 25 cm), 1 a back bodice (40 cm), 2 a collar front (25 cm edge),
+  // 3 a collar back (40 cm edge) read as trousers, its copy 4 labelled collar. Stage 2 sewed the
+  // collar front to the back and the collar back to the front: exchanged, each side keeping its reading.
+  using L = PanelLabel;
+  auto lit = [](size_t n, size_t on) {
+    std::vector<float> p(n, 0.0f);
+    std::fill(p.begin(), p.begin() + static_cast<long>(on), 0.9f);
+    return reading(p);
+  };
+  const std::vector<int> labels = {static_cast<int>(L::kFrontBodice), static_cast<int>(L::kBackBodice),
+                                   static_cast<int>(L::kCollar), static_cast<int>(L::kLeftBackPants),
+                                   static_cast<int>(L::kCollar)};
+  const std::vector<int> groups = {0, 1, 2, 3, 3};
+  const std::vector<PairEvidence> wrong = {{1, 2, lit(100, 40), lit(60, 25), 0.8},   // back – collar front
+                                           {0, 3, lit(100, 25), lit(90, 40), 0.7}};  // front – collar back
+  std::vector<PairEvidence> ev = wrong;
+  EXPECT_EQ(exchange_collar_partners(ev, labels, groups), 1);
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_EQ(ev[0].panel_a, 0);  // front – collar front
+  EXPECT_EQ(ev[0].panel_b, 2);
+  EXPECT_EQ(ev[0].a.prob, wrong[1].a.prob);  // the front's own reading
+  EXPECT_EQ(ev[0].b.prob, wrong[0].b.prob);  // the collar front's
+  EXPECT_EQ(ev[1].panel_a, 1);  // back – collar back
+  EXPECT_EQ(ev[1].panel_b, 3);
+  EXPECT_EQ(ev[1].a.prob, wrong[0].a.prob);
+  EXPECT_EQ(ev[1].b.prob, wrong[1].b.prob);
+  EXPECT_DOUBLE_EQ(ev[1].pair_probability, 0.7);
+  // Without the copy's label panel 3 is no collar; lengths that would not agree after the exchange,
+  // or that agree already, leave the pairs alone.
+  ev = wrong;
+  EXPECT_EQ(exchange_collar_partners(ev, labels), 0);
+  std::vector<PairEvidence> off = wrong;
+  off[1].a = lit(100, 32);  // the front's neckline 32 cm: 32 against 25 after the exchange
+  EXPECT_EQ(exchange_collar_partners(off, labels, groups), 0);
+  std::vector<PairEvidence> right = {{0, 2, lit(100, 25), lit(60, 25), 0.8}, {1, 3, lit(100, 40), lit(90, 40), 0.7}};
+  EXPECT_EQ(exchange_collar_partners(right, labels, groups), 0);
+  EXPECT_EQ(right[0].panel_b, 2);
+}
+
 TEST(AddTwinCandidates, TheOppositelyDrawnTwinOfAPartnerBecomesACandidate) {
   // 0 front bodice (ccw), 1 front skirt (ccw), 2 back skirt (cw, the twin of 1), 3 back bodice (cw,
   // 0's twin if bodices had twins), 4 a sleeve (cw) as large as the skirts: stage 1 sews the front

@@ -304,6 +304,11 @@ struct PredictorOptions {
   /// to interchangeable panels 0.9425 → 0.9448, success ~ 0.688 → 0.704; gc-mean 0.8209 → 0.8233,
   /// ~ 0.9476 → 0.9505 (docs/RESULTS.md "Session 25").
   bool extend_to_corners = true;
+  /// Collar pieces sewn each to the other's neckline exchanged where lengths then agree
+  /// (exchange_collar_partners; GarmentCode never gathers a collar). docs/RESULTS.md "Session 27".
+  bool collar_exchange = true;
+  double collar_exchange_mismatch = 0.2;
+  double collar_exchange_agreement = 0.1;
   CornerExtensionOptions corner_extension;
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
   /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass, a
@@ -532,6 +537,16 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
                         const ReconstructOptions& reconstruct, const TwinOptions& options = {},
                         const std::vector<int>& copies = {}, const std::vector<PairEvidence>* context = nullptr,
                         const std::vector<int>& labels = {});
+
+/// Collar pieces (stage 1's label collar) sewn each to the other's partner: where pairs (c1, n1) and
+/// (c2, n2) — c1 ≠ c2 collars, n1 ≠ n2 no collars — both have lit lengths that disagree by at least
+/// `mismatch` (relative to the longer) and the exchanged (c1, n2), (c2, n1) agree within
+/// `agreement`, the partners are exchanged, each side keeping its own reading; the most improving
+/// exchanges first, each pair exchanged once. Returns the number of exchanges.
+/// `groups` (optional, per panel: raster::interchangeable_panels): a copy of a panel labelled
+/// collar counts as a collar too.
+int exchange_collar_partners(std::vector<PairEvidence>& evidence, const std::vector<int>& labels,
+                             const std::vector<int>& groups = {}, double mismatch = 0.2, double agreement = 0.1);
 
 /// Interchangeable copies (raster::interchangeable_panels) have identical maps with every partner,
 /// so a partner q's claim on its side comes once per copy and exclusive samples would hand all of it
