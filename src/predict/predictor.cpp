@@ -939,7 +939,8 @@ int exchange_collar_partners(std::vector<PairEvidence>& evidence, const std::vec
       e.panel_b = std::max(collar_panel, other_panel);
       e.a = side_of(e.panel_a == collar_panel ? from_collar : from_other, e.panel_a);
       e.b = side_of(e.panel_b == collar_panel ? from_collar : from_other, e.panel_b);
-      e.pair_probability = std::min(from_collar.pair_probability, from_other.pair_probability);
+      // The two pairs' belief moves with their evidence: the stronger of the two.
+      e.pair_probability = std::max(from_collar.pair_probability, from_other.pair_probability);
       return e;
     };
     const Side &u = sides[c.x], &v = sides[c.y];

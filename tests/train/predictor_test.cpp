@@ -1249,7 +1249,8 @@ TEST(ExchangeCollarPartners, CollarPiecesSewnToEachOthersNecklinesAreExchanged) 
   EXPECT_EQ(ev[1].panel_b, 3);
   EXPECT_EQ(ev[1].a.prob, wrong[0].a.prob);
   EXPECT_EQ(ev[1].b.prob, wrong[1].b.prob);
-  EXPECT_DOUBLE_EQ(ev[1].pair_probability, 0.7);
+  EXPECT_DOUBLE_EQ(ev[0].pair_probability, 0.8);  // the stronger belief moves with the evidence
+  EXPECT_DOUBLE_EQ(ev[1].pair_probability, 0.8);
   // Without the copy's label panel 3 is no collar; lengths that would not agree after the exchange,
   // or that agree already, leave the pairs alone.
   ev = wrong;

@@ -526,11 +526,17 @@ int share_ring_partners(std::vector<PairEvidence>& evidence, const std::vector<I
 /// decisive competitions go first; a dropped pair competes no more; a pair with no seam of its own
 /// is not compared. Identical copies (equal lengths) stay undecided. `perimeter_cm`, `area_cm2`:
 /// per panel; `vertices`: per panel, the stored-loop positions seam ends may move to
-/// (real_vertices). Returns the number of dropped pairs.
+/// (real_vertices). Returns the number of decided competitions (pairs dropped or trimmed).
 /// `copies` (optional, per panel: raster::interchangeable_panels groups): with loop directions, a
 /// claim on p by a copy of p (same group, loop running the same way) loses to one by a twin whose
 /// loop runs the other way — a tube (a cuff, a flared cuff) joins a front and a back half, not two
 /// fronts — instead of the same-direction rule.
+/// `labels` (optional, per panel: stage 1's): collar pieces that are no twins compete by length
+/// too (TwinOptions::collar_lengths), and a waistband may be split between the two claimants
+/// (split_shared). A loser keeps its rest or share where TwinOptions::keep_remainder allows
+/// (then it is trimmed, not dropped, and counted too); `context` (optional): further pairs that
+/// count when asking whether another pair claims the loser's own side (the other pairs of the
+/// pattern, when `evidence` is only a made pair's duel).
 int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<double>& perimeter_cm,
                         const std::vector<double>& area_cm2, const std::vector<std::vector<double>>& vertices,
                         const Pattern& pattern, const std::vector<Boundary>& boundaries,
@@ -541,8 +547,9 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
 /// Collar pieces (stage 1's label collar) sewn each to the other's partner: where pairs (c1, n1) and
 /// (c2, n2) — c1 ≠ c2 collars, n1 ≠ n2 no collars — both have lit lengths that disagree by at least
 /// `mismatch` (relative to the longer) and the exchanged (c1, n2), (c2, n1) agree within
-/// `agreement`, the partners are exchanged, each side keeping its own reading; the most improving
-/// exchanges first, each pair exchanged once. Returns the number of exchanges.
+/// `agreement`, the partners are exchanged, each side keeping its own reading, each new pair the
+/// stronger of the two pairs' probabilities; the most improving exchanges first, each pair
+/// exchanged once. Returns the number of exchanges.
 /// `groups` (optional, per panel: raster::interchangeable_panels): a copy of a panel labelled
 /// collar counts as a collar too.
 int exchange_collar_partners(std::vector<PairEvidence>& evidence, const std::vector<int>& labels,
@@ -603,8 +610,10 @@ std::vector<int> twin_exchanges(const TwinSources& sources, int n);
 /// Each pair of `added` (the evidence of pairs add_twin_candidates made) meets the source pairs
 /// still in `evidence`, in order: where its claim on the panel the two share has at least half as
 /// many samples ≥ ½ as the source's, `resolve` is run on the two (resolve_twin_claims), and if only
-/// the added pair is left it takes the source's place. Added pairs that take no place are dropped.
-/// Returns the number of places taken.
+/// the added pair is left it takes the source's place; if both are left and `resolve` changed a
+/// reading (one trimmed to its rest or share, TwinOptions::keep_remainder), both stay, the added
+/// pair appended. Added pairs that take no place are dropped. Returns the number of places taken
+/// or shared.
 int take_twin_places(std::vector<PairEvidence>& evidence, std::vector<PairEvidence> added, const TwinSources& sources,
                      const std::function<void(std::vector<PairEvidence>&)>& resolve);
 
