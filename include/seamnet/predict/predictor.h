@@ -86,7 +86,8 @@ struct TwinOptions {
   /// With stage 1's labels: two claims on one stretch by collar pieces (label collar: collars,
   /// hoods, lapels) that are no twins are decided by length as twins are, the winner's relative
   /// mismatch at most `collar_exact`, the loser's larger by at least `collar_margin` — GarmentCode
-  /// never gathers a collar or a hood onto the neckline (0 of 1,200 such seams in 950 gcd patterns).
+  /// never gathers a collar or a hood onto the neckline (none of 1,483 such seams measured,
+  /// docs/RESULTS.md "Session 27").
   bool collar_lengths = true;
   double collar_exact = 0.03;
   double collar_margin = 0.1;
