@@ -820,6 +820,13 @@ double lit_length(const BoundaryEvidence& r, double threshold) {
   return static_cast<double>(on) * sample_spacing(r);
 }
 
+/// Per panel: stage 1 reads it as a collar (a band for orient_by_junctions).
+std::vector<bool> collars(const std::vector<int>& labels) {
+  std::vector<bool> out(labels.size());
+  for (size_t i = 0; i < labels.size(); ++i) out[i] = labels[i] == static_cast<int>(PanelLabel::kCollar);
+  return out;
+}
+
 enum class TwinShare { kNone, kRest, kSplit };
 
 // What the loser of a twin competition on panel `shared` keeps (TwinOptions::keep_remainder,
@@ -883,14 +890,12 @@ int exchange_collar_partners(std::vector<PairEvidence>& evidence, const std::vec
                              const std::vector<int>& groups, double mismatch, double agreement) {
   // A collar: labelled so, or a copy (same group) of a panel labelled so — stage 1 may read one of
   // two identical collar halves as something else.
-  std::vector<bool> is(labels.size(), false);
-  for (size_t p = 0; p < labels.size(); ++p) {
-    if (labels[p] != static_cast<int>(PanelLabel::kCollar)) continue;
-    is[p] = true;
-    if (groups.size() == labels.size())
-      for (size_t q = 0; q < labels.size(); ++q)
+  const std::vector<bool> labelled = collars(labels);
+  std::vector<bool> is = labelled;
+  if (groups.size() == labels.size())
+    for (size_t p = 0; p < labels.size(); ++p)
+      for (size_t q = 0; q < labels.size() && labelled[p]; ++q)
         if (groups[q] == groups[p]) is[q] = true;
-  }
   auto collar = [&](int p) { return p >= 0 && static_cast<size_t>(p) < is.size() && is[static_cast<size_t>(p)]; };
   // Per pair: its collar side and its other side, or none (−1).
   struct Side {
@@ -918,9 +923,6 @@ int exchange_collar_partners(std::vector<PairEvidence>& evidence, const std::vec
       if (u.collar_cm <= 0 || v.collar_cm <= 0) continue;
       const double before = std::min(off(u.collar_cm, u.other_cm), off(v.collar_cm, v.other_cm));
       const double after = std::max(off(u.collar_cm, v.other_cm), off(v.collar_cm, u.other_cm));
-      if (std::getenv("SEAMNET_DEBUG_EVIDENCE"))
-        std::fprintf(stderr, "collar pairs (%d,%d) (%d,%d): %.1f/%.1f %.1f/%.1f before %.3f after %.3f\n", u.collar, u.other,
-                     v.collar, v.other, u.collar_cm, u.other_cm, v.collar_cm, v.other_cm, before, after);
       if (before >= mismatch && after <= agreement) exchanges.push_back({x, y, before - after});
     }
   std::stable_sort(exchanges.begin(), exchanges.end(), [](const Exchange& p, const Exchange& q) { return p.gain > q.gain; });
@@ -1011,9 +1013,8 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
   for (const Boundary& b : boundaries) clockwise.push_back(b.is_clockwise());
   SEAMNET_CHECK(copies.empty() || copies.size() == boundaries.size(), "resolve_twin_claims: " << copies.size()
                                                                          << " copy groups for " << boundaries.size() << " panels");
-  auto is_collar = [&](int q) {
-    return static_cast<size_t>(q) < labels.size() && labels[static_cast<size_t>(q)] == static_cast<int>(PanelLabel::kCollar);
-  };
+  const std::vector<bool> collar = collars(labels);
+  auto is_collar = [&](int q) { return static_cast<size_t>(q) < collar.size() && collar[static_cast<size_t>(q)]; };
   struct Competition {
     size_t winner, loser;
     double decisiveness;
@@ -1743,13 +1744,6 @@ std::vector<bool> sleeves(const std::vector<int>& labels) {
   std::vector<bool> out;
   for (int l : labels)
     out.push_back(l == static_cast<int>(PanelLabel::kLeftSleeve) || l == static_cast<int>(PanelLabel::kRightSleeve));
-  return out;
-}
-
-/// Per panel: stage 1 reads it as a collar (a band for orient_by_junctions).
-std::vector<bool> collars(const std::vector<int>& labels) {
-  std::vector<bool> out(labels.size());
-  for (size_t i = 0; i < labels.size(); ++i) out[i] = labels[i] == static_cast<int>(PanelLabel::kCollar);
   return out;
 }
 
