@@ -26,6 +26,11 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                  "dropped")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd.add_option("--sure-map-confidence", f.sure_map_confidence,
+                 "seams whose maps are at least this sure (mean map value of both sides) are kept whatever the pair's "
+                 "stage-1 probability (> 1: never)")
+      ->check(CLI::Range(0.0, 2.0))
+      ->capture_default_str();
   cmd.add_option("--map-threshold", f.map_threshold, "a boundary sample is sewn where its seam map is at least this")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
@@ -50,6 +55,12 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-collar-exchange", f.no_collar_exchange,
                "keep collar pieces sewn each to the other's neckline with lengths that disagree, instead of exchanging "
                "their partners where the lengths then agree (ablation)");
+  cmd.add_flag("--no-collar-ungather", f.no_collar_ungather,
+               "keep collar seams gathered where their shorter side stops short of a corner, instead of carrying it on "
+               "onto that corner (ablation)");
+  cmd.add_flag("--no-short-edges", f.no_short_edges,
+               "drop runs under the minimum length even when they snap to a whole short edge, such as a collar's tip "
+               "(ablation)");
   cmd.add_flag("--no-loop-direction", f.no_loop_direction,
                "ignore GarmentCode's loop directions (fronts counter-clockwise, backs clockwise) when deciding "
                "between twins, copies and front/back labels (ablation)");
@@ -145,6 +156,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.max_partners = f.max_partners;
   po.resample_cm = f.resample_cm;
   po.reconstruct.min_seam_confidence = f.min_seam_confidence;
+  po.reconstruct.sure_map_confidence = f.sure_map_confidence;
   po.reconstruct.threshold = f.map_threshold;
   po.min_label_pair_plausibility = f.min_label_pair;
   po.orientation = f.orientation == "as-read" ? Orientation::kAsRead : Orientation::kGrain;
@@ -153,6 +165,8 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.twins.keep_remainder = !f.no_twin_shares;
   po.twins.collar_lengths = !f.no_collar_lengths;
   po.collar_exchange = !f.no_collar_exchange;
+  po.collar_ungather = !f.no_collar_ungather;
+  po.reconstruct.short_whole_edges = !f.no_short_edges;
   po.copies_by_loop_direction = !f.no_loop_direction;
   po.labels_by_loop_direction = !f.no_loop_direction;
   po.ring_interchangeable = !f.no_ring;

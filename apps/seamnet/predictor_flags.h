@@ -15,6 +15,7 @@ struct PredictorFlags {
   int max_partners = PredictorOptions().max_partners;
   double resample_cm = 0;
   double min_seam_confidence = PredictorOptions().reconstruct.min_seam_confidence;
+  double sure_map_confidence = PredictorOptions().reconstruct.sure_map_confidence;
   double map_threshold = PredictorOptions().reconstruct.threshold;
   double min_label_pair = PredictorOptions().min_label_pair_plausibility;
   std::string orientation = "grain";
@@ -27,6 +28,8 @@ struct PredictorFlags {
   bool no_twin_shares = false;
   bool no_collar_lengths = false;
   bool no_collar_exchange = false;
+  bool no_collar_ungather = false;
+  bool no_short_edges = false;
   double corner_reach_cm = -1;
   bool no_twin_candidates = false;
   bool no_sides_apart = false;

@@ -2462,13 +2462,25 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     keep_strongest_per_sample(evidence, static_cast<int>(n), options_.exclusive_pair_exponent);
   debug_dump("exclusive", evidence, pattern, options_.reconstruct.threshold);
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
+  auto dbg = [&](const char* step) {
+    if (!std::getenv("SEAMNET_DEBUG_SEAMS")) return;
+    std::fprintf(stderr, "== seams after %s\n", step);
+    for (const Seam& s : rec.seams)
+      std::fprintf(stderr, "  %s [%.2f +%.2f] %s %s [%.2f +%.2f]\n", pattern.panels[s.panel_a].name.c_str(), s.a.start_cm,
+                   s.a.length_cm, s.reversed ? "<->" : "==>", pattern.panels[s.panel_b].name.c_str(), s.b.start_cm,
+                   s.b.length_cm);
+  };
+  dbg("reconstruct");
   int added = 0;
+  if (options_.collar_ungather)
+    added += ungather_collar_seams(rec.seams, boundaries, corners, collars(out.labels), options_.collar_ungather_options);
   // Each panel's mirror image (itself, its twin or none), for the sides and mirror completion.
   const std::vector<MirrorImage> images = options_.sides_apart || options_.mirror_seams
                                               ? mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry)
                                               : std::vector<MirrorImage>();
   if (options_.sides_apart)
     added += keep_sides_apart(rec.seams, images, boundaries, loops ? interchangeable : std::vector<int>());
+  dbg("sides");
   if (loops && options_.ring_tails) {
     std::vector<bool> torso(static_cast<size_t>(n)), sleeve(static_cast<size_t>(n));
     for (size_t i = 0; i < static_cast<size_t>(n); ++i) {
@@ -2478,15 +2490,19 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     }
     added += split_ring_tails(rec.seams, torso, sleeve, boundaries, options_.ring_tail);
   }
+  dbg("ring tails");
   if (options_.drop_disagreeing_cm > 0)
     added += drop_disagreeing_seams(rec.seams, boundaries, options_.drop_disagreeing_cm, options_.directions);
+  dbg("drop");
   if (options_.close_junctions) {
     JunctionClosureOptions closure = options_.junction_closure;
     closure.displace_copies &= loops;
     added += close_junctions(rec.seams, boundaries, closure);
   }
+  dbg("close");
   if (options_.mirror_seams)
     added += complete_by_symmetry(rec.seams, boundaries, images, options_.symmetry);
+  dbg("mirror");
   if (options_.extend_to_corners)
     added += extend_to_corners(rec.seams, boundaries, corners, options_.corner_extension);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);

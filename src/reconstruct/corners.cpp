@@ -98,4 +98,112 @@ int extend_to_corners(std::vector<Seam>& seams, const std::vector<Boundary>& bou
   return moved;
 }
 
+namespace {
+
+// Seam x with the stretch `cut` (at one end of its side on `panel`) taken off that side, and off
+// the partner side at the end that meets it as much, down to the length of the side that is left
+// (one linear piece). False when `cut` covers neither end or both.
+bool cut_seam_end(Seam& x, int panel, const BoundaryInterval& cut, const std::vector<Boundary>& boundaries) {
+  const bool on_a = x.panel_a == panel;
+  Seam t = on_a ? x : flip_sides(x);
+  const Boundary& ba = boundaries[static_cast<size_t>(t.panel_a)];
+  const Boundary& bb = boundaries[static_cast<size_t>(t.panel_b)];
+  const double la = t.a.length_cm, lb = t.b.length_cm;
+  const double overlap = interval_overlap(t.a, cut, ba.length());
+  const double u = std::min(1.0, overlap / std::max(la, 1e-9));
+  // The partner gives up as much, but no more than keeps it as long as the side that is left: a
+  // neighbour that ran past the corner on one side only (gathered) is ungathered by the cut.
+  const double kept_b = std::min(lb, std::max((1 - u) * la, lb - overlap));
+  const double v = 1 - kept_b / std::max(lb, 1e-9);
+  const bool at_start = interval_covers(cut, t.a.start_cm, ba.length(), 1e-6);
+  const bool at_end = interval_covers(cut, ba.wrap(t.a.start_cm + la), ba.length(), 1e-6);
+  if (at_start == at_end) return false;
+  if (at_start) {
+    t.a = {ba.wrap(t.a.start_cm + u * la), (1 - u) * la};
+    t.b = t.reversed ? BoundaryInterval{t.b.start_cm, kept_b} : BoundaryInterval{bb.wrap(t.b.start_cm + v * lb), kept_b};
+  } else {
+    t.a = {t.a.start_cm, (1 - u) * la};
+    t.b = t.reversed ? BoundaryInterval{bb.wrap(t.b.start_cm + v * lb), kept_b} : BoundaryInterval{t.b.start_cm, kept_b};
+  }
+  x = on_a ? t : flip_sides(t);
+  return true;
+}
+
+}  // namespace
+
+int ungather_collar_seams(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                          const std::vector<std::vector<double>>& corners, const std::vector<bool>& collar,
+                          const CollarUngatherOptions& o) {
+  SEAMNET_CHECK(corners.size() == boundaries.size() && collar.size() == boundaries.size(),
+                "ungather_collar_seams: " << corners.size() << " corner lists and " << collar.size()
+                                          << " collar flags for " << boundaries.size() << " boundaries");
+  int moved = 0;
+  for (size_t i = 0; i < seams.size(); ++i) {
+    const Seam& s = seams[i];
+    if (s.panel_a == s.panel_b || s.knots.size() != 2) continue;
+    if (collar[static_cast<size_t>(s.panel_a)] == collar[static_cast<size_t>(s.panel_b)]) continue;
+    const bool a_shorter = s.a.length_cm < s.b.length_cm;
+    const BoundaryInterval& x = a_shorter ? s.a : s.b;
+    const BoundaryInterval& y = a_shorter ? s.b : s.a;
+    if (y.length_cm < (1.0 + o.min_gathering) * x.length_cm) continue;
+    const int px = a_shorter ? s.panel_a : s.panel_b, py = a_shorter ? s.panel_b : s.panel_a;
+    const Boundary& bx = boundaries[static_cast<size_t>(px)];
+    const Boundary& by = boundaries[static_cast<size_t>(py)];
+    const auto& cx = corners[static_cast<size_t>(px)];
+    const auto& cy = corners[static_cast<size_t>(py)];
+    // The longer side runs corner to corner: it is the whole edge, the shorter side stopped short.
+    if (!near_corner(by, cy, y.start_cm, o.at_corner_cm) ||
+        !near_corner(by, cy, by.wrap(y.start_cm + y.length_cm), o.at_corner_cm))
+      continue;
+    const double missing = y.length_cm - x.length_cm;
+    if (missing > o.max_cm || missing > o.max_fraction * y.length_cm) continue;
+    // Carried on at the end (or start) that then lands on a corner of its panel.
+    std::optional<BoundaryInterval> best;
+    double best_miss = o.at_corner_cm;
+    for (const bool at_start : {true, false}) {
+      const double end = at_start ? x.start_cm : bx.wrap(x.start_cm + x.length_cm);
+      if (near_corner(bx, cx, end, o.at_corner_cm)) continue;
+      for (double c : cx) {
+        const double gap = at_start ? bx.forward_distance(c, end) : bx.forward_distance(end, c);
+        if (std::abs(gap - missing) > best_miss || gap < 1e-6) continue;
+        const BoundaryInterval added = at_start ? BoundaryInterval{c, gap} : BoundaryInterval{end, gap};
+        // What other seams sew there is taken from them; never from a collar's own seams, a dart,
+        // or more of a seam than leaves it min_left_cm.
+        bool ok = true;
+        for (size_t j = 0; j < seams.size() && ok; ++j) {
+          if (j == i) continue;
+          const Seam& t = seams[j];
+          for (int side = 0; side < 2 && ok; ++side) {
+            if ((side == 0 ? t.panel_a : t.panel_b) != px) continue;
+            const BoundaryInterval& iv = side == 0 ? t.a : t.b;
+            const double ov = interval_overlap(iv, added, bx.length());
+            if (ov < 1e-6) continue;
+            ok = t.panel_a != t.panel_b && t.knots.size() == 2 && !collar[static_cast<size_t>(t.panel_a)] &&
+                 !collar[static_cast<size_t>(t.panel_b)] && iv.length_cm - ov >= o.min_left_cm;
+          }
+        }
+        if (!ok) continue;
+        best_miss = std::abs(gap - missing);
+        best = added;
+      }
+    }
+    if (!best) continue;
+    for (size_t j = 0; j < seams.size(); ++j) {
+      if (j == i) continue;
+      Seam& t = seams[j];
+      if ((t.panel_a == px && interval_overlap(t.a, *best, bx.length()) > 1e-6) ||
+          (t.panel_b == px && interval_overlap(t.b, *best, bx.length()) > 1e-6))
+        cut_seam_end(t, px, *best, boundaries);
+    }
+    Seam& m = seams[i];
+    BoundaryInterval& grow = a_shorter ? m.a : m.b;
+    if (bx.loop_distance(best->start_cm, grow.start_cm) > 1e-6 &&
+        bx.loop_distance(bx.wrap(best->start_cm + best->length_cm), grow.start_cm) < 1e-6)
+      grow.start_cm = best->start_cm;
+    grow.length_cm += best->length_cm;
+    ++moved;
+  }
+  return moved;
+}
+
 }  // namespace seamnet

@@ -78,11 +78,12 @@ std::vector<Segment> extract_segments(const BoundaryEvidence& ev, const Boundary
       }
     }
   }
-  segs.erase(std::remove_if(segs.begin(), segs.end(),
-                            [&](const Segment& s) { return s.iv.length_cm < opt.min_segment_cm; }),
-             segs.end());
+  std::vector<double> raw_length;
+  for (const Segment& sg : segs) raw_length.push_back(sg.iv.length_cm);
   // Snap ends to corners.
-  for (Segment& s : segs) {
+  std::vector<bool> whole_edge(segs.size(), false);
+  for (size_t k = 0; k < segs.size(); ++k) {
+    Segment& s = segs[k];
     if (s.iv.length_cm >= L - 1e-9) continue;
     double s0 = s.iv.start_cm, s1 = end_of(s.iv, b);
     auto snap = [&](double x) {
@@ -98,9 +99,18 @@ std::vector<Segment> extract_segments(const BoundaryEvidence& ev, const Boundary
     };
     double n0 = snap(s0), n1 = snap(s1);
     double len = b.forward_distance(n0, n1);
-    if (len > 0.5 * s.iv.length_cm && len < 2 * s.iv.length_cm + 2 * opt.snap_corner_cm) s.iv = {n0, len};
+    if (len > 0.5 * s.iv.length_cm && len < 2 * s.iv.length_cm + 2 * opt.snap_corner_cm) {
+      whole_edge[k] = opt.short_whole_edges && n0 != s0 && n1 != s1;
+      s.iv = {n0, len};
+    }
   }
-  return segs;
+  // Short runs are dropped, by their length before snapping unless they snapped to corners at both
+  // ends (a collar's 2 cm tip lit for 1.8 cm is that whole edge).
+  std::vector<Segment> kept;
+  for (size_t k = 0; k < segs.size(); ++k)
+    if (segs[k].iv.length_cm >= opt.min_segment_cm && (whole_edge[k] || raw_length[k] >= opt.min_segment_cm))
+      kept.push_back(segs[k]);
+  return kept;
 }
 
 struct Cluster {
@@ -564,8 +574,9 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
                                (opt.drop_over_gathering ? " (dropped)" : ""));
         if (opt.drop_over_gathering) continue;
       }
-      double conf = 0.5 * (ca[i].confidence + cb[j].confidence) * pe.pair_probability;
-      if (conf < opt.min_seam_confidence) continue;
+      const double map_conf = 0.5 * (ca[i].confidence + cb[j].confidence);
+      double conf = map_conf * pe.pair_probability;
+      if (conf < opt.min_seam_confidence && map_conf < opt.sure_map_confidence) continue;
       for (Seam& s : correspond(pe.panel_a, ca[i], pe.panel_b, cb[j], ba, bb, conf)) seams.push_back(s);
     }
   }

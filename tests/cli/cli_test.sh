@@ -264,6 +264,12 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   check predict-no-collar-exchange 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nce.json" --no-collar-exchange -j 1
   cmp -s "$TMP/pred.json" "$TMP/pred_nce.json" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-collar-exchange: output differs without collars"; }
+  check predict-no-collar-ungather 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ncu.json" --no-collar-ungather -j 1
+  cmp -s "$TMP/pred.json" "$TMP/pred_ncu.json" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL predict-no-collar-ungather: output differs without collars"; }
+  check predict-no-short-edges 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nse.json" --no-short-edges -j 1
+  [ -s "$TMP/pred_nse.json" ] && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL predict-no-short-edges: no output"; }
   check predict-no-canonical-starts 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ncs.json" \
     --no-canonical-starts -j 1
   check predict-no-twin-candidates 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ntc.json" \

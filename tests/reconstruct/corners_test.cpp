@@ -1,4 +1,5 @@
-// extend_to_corners: seam sides that stop short of a corner are carried on to it.
+// extend_to_corners: seam sides that stop short of a corner are carried on to it;
+// ungather_collar_seams: collar seams carried on onto a corner, taking the stretch from a neighbour.
 #include "seamnet/reconstruct/corners.h"
 
 #include <gtest/gtest.h>
@@ -95,6 +96,69 @@ TEST(ExtendToCorners, RejectsCornerListsOfTheWrongSize) {
   Fixture f;
   std::vector<Seam> seams;
   EXPECT_THROW(extend_to_corners(seams, f.boundaries, {{0.0}}), std::exception);
+}
+
+// A torso (panel 0, 40 × 50), a second piece (panel 1, 30 × 50) and a collar (panel 2, 40 × 2:
+// bottom [0, 40], right [40, 42], top [42, 82], left [82, 84]).
+struct CollarFixture {
+  Pattern pattern;
+  std::vector<Boundary> boundaries;
+  std::vector<std::vector<double>> corners{{0, 40, 90, 130}, {0, 30, 80, 110}, {0, 40, 42, 82}};
+  std::vector<bool> collar{false, false, true};
+  CollarFixture() {
+    pattern.panels = {rect("torso", 0, 0, 40, 50), rect("other", 100, 0, 30, 50), rect("collar", 0, 60, 40, 2)};
+    boundaries = make_boundaries(pattern);
+  }
+};
+
+TEST(UngatherCollarSeams, CarriesTheNecklineOnOntoItsCornerAndTrimsTheSeamThatTookIt) {
+  CollarFixture f;
+  // The collar's whole bottom edge (40 cm) on 34 cm of the torso's top edge [90, 130]: the seam
+  // from the torso to panel 1 runs on from 124 over the corner at 130 (26 cm, reversed: the torso's
+  // 124 meets panel 1's 136).
+  std::vector<Seam> seams{make_seam(0, 90, 34, 2, 0, 40), make_seam(0, 124, 26, 1, 110, 26)};
+  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, f.collar), 1);
+  EXPECT_NEAR(seams[0].a.start_cm, 90.0, 1e-9);
+  EXPECT_NEAR(seams[0].a.length_cm, 40.0, 1e-9);
+  EXPECT_NEAR(seams[0].b.length_cm, 40.0, 1e-9);
+  EXPECT_NEAR(seams[1].a.start_cm, 130.0, 1e-9);  // the neighbour gave up its first 6 cm …
+  EXPECT_NEAR(seams[1].a.length_cm, 20.0, 1e-9);
+  EXPECT_NEAR(seams[1].b.start_cm, 110.0, 1e-9);  // … and its partner the 6 cm they met (its end)
+  EXPECT_NEAR(seams[1].b.length_cm, 20.0, 1e-9);
+  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, f.collar), 0);  // nothing left to do
+  // A neighbour that ran past the corner on the torso only (26 cm against 20) keeps its partner
+  // side whole: the cut ungathers it.
+  std::vector<Seam> gathered{make_seam(0, 90, 34, 2, 0, 40), make_seam(0, 124, 26, 1, 110, 20)};
+  EXPECT_EQ(ungather_collar_seams(gathered, f.boundaries, f.corners, f.collar), 1);
+  EXPECT_NEAR(gathered[1].a.start_cm, 130.0, 1e-9);
+  EXPECT_NEAR(gathered[1].a.length_cm, 20.0, 1e-9);
+  EXPECT_NEAR(gathered[1].b.start_cm, 110.0, 1e-9);
+  EXPECT_NEAR(gathered[1].b.length_cm, 20.0, 1e-9);
+}
+
+TEST(UngatherCollarSeams, ExtendsAtTheEndThatLandsOnACorner) {
+  CollarFixture f;
+  // Short at its start: [96, 34] carried back onto the corner at 90 (free boundary there).
+  std::vector<Seam> seams{make_seam(0, 96, 34, 2, 0, 40)};
+  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, f.collar), 1);
+  EXPECT_NEAR(seams[0].a.start_cm, 90.0, 1e-9);
+  EXPECT_NEAR(seams[0].a.length_cm, 40.0, 1e-9);
+}
+
+TEST(UngatherCollarSeams, LeavesWhatIsNoCollarSeamOrWouldNotLandOnACorner) {
+  CollarFixture f;
+  const std::vector<bool> none(3, false);
+  std::vector<Seam> seams{make_seam(0, 90, 34, 2, 0, 40)};
+  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, none), 0);  // no collar
+  std::vector<Seam> mid{make_seam(0, 93, 34, 2, 0, 40)};  // either end 3 cm from a corner, 6 missing
+  EXPECT_EQ(ungather_collar_seams(mid, f.boundaries, f.corners, f.collar), 0);
+  std::vector<Seam> partial{make_seam(0, 90, 34, 2, 3, 37)};  // the collar's side is no whole edge
+  EXPECT_EQ(ungather_collar_seams(partial, f.boundaries, f.corners, f.collar), 0);
+  // The neighbour would keep under 2 cm of its side.
+  std::vector<Seam> small{make_seam(0, 90, 34, 2, 0, 40), make_seam(0, 124, 7, 1, 110, 7)};
+  EXPECT_EQ(ungather_collar_seams(small, f.boundaries, f.corners, f.collar), 0);
+  EXPECT_NEAR(small[1].a.length_cm, 7.0, 1e-9);
+  EXPECT_THROW(ungather_collar_seams(seams, f.boundaries, f.corners, {true}), std::exception);
 }
 
 }  // namespace

@@ -111,6 +111,40 @@ TEST(Reconstruct, ThresholdGapsAndShortRuns) {
   EXPECT_TRUE(s.reversed);
 }
 
+TEST(Reconstruct, AShortEdgeLitForMostOfItsLengthIsKeptWhole) {
+  // Two collar pieces sewn by their 2 cm tips; the maps light 1.75 cm of each tip, under the
+  // 2 cm floor for runs. Snapped to the tip's corners the runs are the whole edge: kept, unless
+  // short_whole_edges is off. A 1.75 cm run in the middle of a long edge stays dropped.
+  Pattern p;
+  p.panels = {rect("A", 0, 0, 2, 10), rect("B", 4, 0, 2, 10)};  // edges 2, 10, 2, 10 cm
+  auto bs = make_boundaries(p);
+  PairEvidence ev;
+  ev.panel_a = 0;
+  ev.panel_b = 1;
+  ev.a.position_cm = uniform_positions(bs[0].length(), 96);  // 0.25 cm spacing
+  ev.b.position_cm = uniform_positions(bs[1].length(), 96);
+  ev.a.prob.assign(96, 0.1f);
+  ev.b.prob.assign(96, 0.1f);
+  for (int i = 1; i < 8; ++i) ev.a.prob[i] = 0.9f;    // A's bottom edge 0..2: 0.375..1.875 lit
+  for (int i = 49; i < 56; ++i) ev.b.prob[i] = 0.9f;  // B's top edge 12..14
+  ReconstructOptions o;
+  o.min_segment_cm = 2.0;
+  auto res = reconstruct_seams(p, bs, {ev}, o);
+  ASSERT_EQ(res.seams.size(), 1u);
+  EXPECT_NEAR(res.seams[0].a.start_cm, 0.0, 1e-6);
+  EXPECT_NEAR(res.seams[0].a.length_cm, 2.0, 1e-6);
+  EXPECT_NEAR(res.seams[0].b.start_cm, 12.0, 1e-6);
+  EXPECT_NEAR(res.seams[0].b.length_cm, 2.0, 1e-6);
+  o.short_whole_edges = false;
+  EXPECT_TRUE(reconstruct_seams(p, bs, {ev}, o).seams.empty());
+  // The same run inside A's 10 cm right edge snaps to no corner at both ends.
+  PairEvidence mid = ev;
+  mid.a.prob.assign(96, 0.1f);
+  for (int i = 20; i < 27; ++i) mid.a.prob[i] = 0.9f;  // 5..6.75 on the right edge (2..12)
+  o.short_whole_edges = true;
+  EXPECT_TRUE(reconstruct_seams(p, bs, {mid}, o).seams.empty());
+}
+
 TEST(Reconstruct, OverlapsResolvedByConfidence) {
   // Two pairs claim A's right edge; the more confident one keeps it.
   Pattern p;

@@ -310,6 +310,10 @@ struct PredictorOptions {
   bool collar_exchange = true;
   double collar_exchange_mismatch = 0.2;
   double collar_exchange_agreement = 0.1;
+  /// Collar seams left gathered carried on onto the corner their shorter side stopped short of,
+  /// taking the stretch from the neighbouring seam (ungather_collar_seams, reconstruct/corners.h).
+  bool collar_ungather = true;
+  CollarUngatherOptions collar_ungather_options;
   CornerExtensionOptions corner_extension;
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
   /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass, a

@@ -40,4 +40,28 @@ struct CornerExtensionOptions {
 int extend_to_corners(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                       const std::vector<std::vector<double>>& corners, const CornerExtensionOptions& options = {});
 
+struct CollarUngatherOptions {
+  /// Seams whose longer side exceeds the shorter by more than this share are ungathered.
+  double min_gathering = 0.03;
+  /// At most this much is added to the shorter side (cm, and share of the longer side).
+  double max_cm = 8.0;
+  double max_fraction = 0.25;
+  /// Ends this close to a corner are at it (cm); the moved end must land this close to one.
+  double at_corner_cm = 0.5;
+  /// A neighbouring seam keeps at least this much of the side it gives up (cm).
+  double min_left_cm = 2.0;
+};
+
+/// Collar seams are sewn ungathered (GarmentCode never gathers a collar or hood seam: 1,483 of
+/// 1,483 in the corpus, docs/RESULTS.md "Session 27"). A seam between a collar (`collar[p]`) and
+/// another panel whose longer side runs corner to corner and whose shorter side is more than
+/// `min_gathering` shorter and stops short of a corner at one end is carried on there, by the
+/// length it lacks, onto that corner — the neckline's end that the centre-front or shoulder seam
+/// took. Neighbouring seams that sewed that stretch lose it at their end; their partner side loses
+/// as much at the end that meets it, but never gets shorter than the side that is left (a
+/// neighbour that ran past the corner on one side only was gathered by it). Returns the number of seams changed (call classify_seams after).
+int ungather_collar_seams(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                          const std::vector<std::vector<double>>& corners, const std::vector<bool>& collar,
+                          const CollarUngatherOptions& options = {});
+
 }  // namespace seamnet

@@ -47,6 +47,9 @@ struct PairEvidence {
 struct ReconstructOptions {
   double threshold = 0.5;
   double min_segment_cm = 0.5;
+  /// A run shorter than min_segment_cm is kept when both its ends snap to corners and the edge
+  /// between them is at least min_segment_cm long (a short edge lit for most of its length).
+  bool short_whole_edges = true;
   double close_gap_cm = 1.0;
   double snap_corner_cm = 1.5;
   double corner_turn_deg = 20.0;
@@ -58,6 +61,9 @@ struct ReconstructOptions {
   /// Seams whose confidence (mean map probability of the two clusters × the pair's stage-1
   /// probability) is below this are dropped. 0 keeps all.
   double min_seam_confidence = 0;
+  /// … unless the two clusters' mean map probability is at least this (the maps are sure where
+  /// stage 1 doubted the pair). > 1: never.
+  double sure_map_confidence = 2.0;
   /// Step 3 scores cluster pairs with this learned matcher (matcher.h); null: the geometric cost.
   std::shared_ptr<const ClusterMatcher> matcher;
 };
