@@ -2167,6 +2167,17 @@ void debug_dump(const char* stage, const std::vector<PairEvidence>& evidence, co
   }
 }
 
+// With SEAMNET_DEBUG_SEAMS=1: the seams after a reconstruction step, on the loops as this pass
+// reads them (canonical starts, turned or halved pieces: not the file's positions).
+void debug_seams(const char* step, const std::vector<Seam>& seams, const Pattern& pattern) {
+  if (!std::getenv("SEAMNET_DEBUG_SEAMS")) return;
+  std::fprintf(stderr, "== seams after %s\n", step);
+  for (const Seam& s : seams)
+    std::fprintf(stderr, "  %s [%.2f +%.2f] %s %s [%.2f +%.2f]\n", pattern.panels[s.panel_a].name.c_str(), s.a.start_cm,
+                 s.a.length_cm, s.reversed ? "<->" : "==>", pattern.panels[s.panel_b].name.c_str(), s.b.start_cm,
+                 s.b.length_cm);
+}
+
 }  // namespace
 
 Prediction Predictor::predict_as_given(const Pattern& input, const OracleHints* oracle, bool redrawn) const {
@@ -2462,14 +2473,7 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     keep_strongest_per_sample(evidence, static_cast<int>(n), options_.exclusive_pair_exponent);
   debug_dump("exclusive", evidence, pattern, options_.reconstruct.threshold);
   ReconstructResult rec = reconstruct_seams(pattern, boundaries, evidence, options_.reconstruct);
-  auto dbg = [&](const char* step) {
-    if (!std::getenv("SEAMNET_DEBUG_SEAMS")) return;
-    std::fprintf(stderr, "== seams after %s\n", step);
-    for (const Seam& s : rec.seams)
-      std::fprintf(stderr, "  %s [%.2f +%.2f] %s %s [%.2f +%.2f]\n", pattern.panels[s.panel_a].name.c_str(), s.a.start_cm,
-                   s.a.length_cm, s.reversed ? "<->" : "==>", pattern.panels[s.panel_b].name.c_str(), s.b.start_cm,
-                   s.b.length_cm);
-  };
+  auto dbg = [&](const char* step) { debug_seams(step, rec.seams, pattern); };
   dbg("reconstruct");
   int added = 0;
   if (options_.collar_ungather)

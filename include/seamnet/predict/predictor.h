@@ -353,15 +353,17 @@ struct PredictorOptions {
   /// (else geometric matching), what `seamnet predict` and `eval stitches` read with --models DIR.
   void use_models(const std::string& dir);
   /// Reconstruction for learned maps: a sample is sewn at map value ≥ 0.2 (after exclusive
-  /// samples only the winning map has a value there), runs < 2 cm dropped, matched clusters whose
-  /// lengths differ more than 3× dropped, seams below confidence 0.4 dropped (each measured on gcd
-  /// val, docs/RESULTS.md "How each step of the predictor was chosen").
+  /// samples only the winning map has a value there), runs < 2 cm dropped (unless they snap to a
+  /// whole short edge), matched clusters whose lengths differ more than 3× dropped, seams below
+  /// confidence 0.4 dropped unless their maps alone are ≥ 0.9 sure (each measured on gcd val,
+  /// docs/RESULTS.md "How each step of the predictor was chosen", "Session 28").
   ReconstructOptions reconstruct = [] {
     ReconstructOptions r;
     r.threshold = 0.2;
     r.min_segment_cm = 2.0;
     r.drop_over_gathering = true;
     r.min_seam_confidence = 0.4;
+    r.sure_map_confidence = 0.9;
     return r;
   }();
 };
