@@ -2477,7 +2477,8 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   dbg("reconstruct");
   int added = 0;
   if (options_.collar_ungather)
-    added += ungather_collar_seams(rec.seams, boundaries, corners, collars(out.labels), options_.collar_ungather_options);
+    added += ungather_collar_seams(rec.seams, boundaries, corners, real_vertices(canon, options_.twins.vertex_turn_deg),
+                                   collars(out.labels), options_.collar_ungather_options);
   // Each panel's mirror image (itself, its twin or none), for the sides and mirror completion.
   const std::vector<MirrorImage> images = options_.sides_apart || options_.mirror_seams
                                               ? mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry)

@@ -129,14 +129,58 @@ bool cut_seam_end(Seam& x, int panel, const BoundaryInterval& cut, const std::ve
   return true;
 }
 
+// The stretch `freed` on `panel`, given up by the collar seam `skip` at its start (`at_start`) or
+// end, goes to the seam whose side on `panel` ends (starts) there, on both its sides, where its
+// partner's stretch is free: the centre-front seam the neckline took it from.
+void give_back(std::vector<Seam>& seams, size_t skip, int panel, const BoundaryInterval& freed, bool at_start,
+               const std::vector<bool>& collar, const std::vector<Boundary>& boundaries,
+               const CollarUngatherOptions& o) {
+  const Boundary& bp = boundaries[static_cast<size_t>(panel)];
+  for (size_t j = 0; j < seams.size(); ++j) {
+    if (j == skip) continue;
+    Seam& t = seams[j];
+    if (t.panel_a == t.panel_b || t.knots.size() != 2 || collar[static_cast<size_t>(t.panel_a)] ||
+        collar[static_cast<size_t>(t.panel_b)])
+      continue;
+    if (t.panel_a != panel && t.panel_b != panel) continue;
+    Seam u = t.panel_a == panel ? t : flip_sides(t);
+    const Boundary& bq = boundaries[static_cast<size_t>(u.panel_b)];
+    // The neighbour's end meets the freed stretch's start, or its start the stretch's end.
+    const double u_end = bp.wrap(u.a.start_cm + u.a.length_cm);
+    const double far = at_start ? bp.wrap(freed.start_cm + freed.length_cm) : freed.start_cm;
+    const bool ends_here = at_start ? bp.loop_distance(u_end, freed.start_cm) < o.junction_tol_cm
+                                    : bp.loop_distance(u.a.start_cm, bp.wrap(freed.start_cm + freed.length_cm)) <
+                                          o.junction_tol_cm;
+    if (!ends_here) continue;
+    const double grow = at_start ? bp.forward_distance(u_end, far) : bp.forward_distance(far, u.a.start_cm);
+    if (grow <= 1e-6 || grow > freed.length_cm + o.junction_tol_cm) continue;
+    // The partner grows at the end that meets the growing end: reversed, A's end meets B's start.
+    const bool b_at_start = at_start == u.reversed;
+    const BoundaryInterval added_b = b_at_start ? BoundaryInterval{bq.wrap(u.b.start_cm - grow), grow}
+                                                : BoundaryInterval{bq.wrap(u.b.start_cm + u.b.length_cm), grow};
+    if (!stretch_free(seams, j, u.panel_b, added_b, bq.length())) continue;
+    const BoundaryInterval added_a = at_start ? BoundaryInterval{u_end, grow} : BoundaryInterval{far, grow};
+    if (!stretch_free(seams, j, panel, added_a, bp.length())) continue;
+    if (!at_start) u.a.start_cm = far;
+    u.a.length_cm += grow;
+    if (b_at_start) u.b.start_cm = added_b.start_cm;
+    u.b.length_cm += grow;
+    t = t.panel_a == panel ? u : flip_sides(u);
+    return;
+  }
+}
+
 }  // namespace
 
 int ungather_collar_seams(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
-                          const std::vector<std::vector<double>>& corners, const std::vector<bool>& collar,
+                          const std::vector<std::vector<double>>& corners,
+                          const std::vector<std::vector<double>>& vertices, const std::vector<bool>& collar,
                           const CollarUngatherOptions& o) {
-  SEAMNET_CHECK(corners.size() == boundaries.size() && collar.size() == boundaries.size(),
-                "ungather_collar_seams: " << corners.size() << " corner lists and " << collar.size()
-                                          << " collar flags for " << boundaries.size() << " boundaries");
+  SEAMNET_CHECK(corners.size() == boundaries.size() && vertices.size() == boundaries.size() &&
+                    collar.size() == boundaries.size(),
+                "ungather_collar_seams: " << corners.size() << " corner lists, " << vertices.size()
+                                          << " vertex lists and " << collar.size() << " collar flags for "
+                                          << boundaries.size() << " boundaries");
   int moved = 0;
   for (size_t i = 0; i < seams.size(); ++i) {
     const Seam& s = seams[i];
@@ -151,19 +195,57 @@ int ungather_collar_seams(std::vector<Seam>& seams, const std::vector<Boundary>&
     const Boundary& by = boundaries[static_cast<size_t>(py)];
     const auto& cx = corners[static_cast<size_t>(px)];
     const auto& cy = corners[static_cast<size_t>(py)];
-    // The longer side runs corner to corner: it is the whole edge, the shorter side stopped short.
-    if (!near_corner(by, cy, y.start_cm, o.at_corner_cm) ||
-        !near_corner(by, cy, by.wrap(y.start_cm + y.length_cm), o.at_corner_cm))
-      continue;
+    const auto& vx = vertices[static_cast<size_t>(px)];
+    const auto& vy = vertices[static_cast<size_t>(py)];
     const double missing = y.length_cm - x.length_cm;
     if (missing > o.max_cm || missing > o.max_fraction * y.length_cm) continue;
+    const bool x_whole = near_corner(bx, cx, x.start_cm, o.at_corner_cm) &&
+                         near_corner(bx, cx, bx.wrap(x.start_cm + x.length_cm), o.at_corner_cm);
+    const bool y_whole = near_corner(by, cy, y.start_cm, o.at_corner_cm) &&
+                         near_corner(by, cy, by.wrap(y.start_cm + y.length_cm), o.at_corner_cm);
+    if (x_whole && !y_whole && o.pull_back) {
+      // The shorter side is the whole edge, the longer ran past a corner: pulled back onto it at
+      // the end where the excess then lands on a corner (nothing else changes).
+      std::optional<std::pair<bool, double>> back;  // (at start, corner)
+      double back_miss = o.at_corner_cm;
+      for (const bool at_start : {true, false}) {
+        const double end = at_start ? y.start_cm : by.wrap(y.start_cm + y.length_cm);
+        if (near_corner(by, cy, end, o.at_corner_cm)) continue;
+        for (double c : vy) {
+          const double gap = at_start ? by.forward_distance(end, c) : by.forward_distance(c, end);
+          if (std::abs(gap - missing) > back_miss || gap < 1e-6 || gap >= y.length_cm) continue;
+          back_miss = std::abs(gap - missing);
+          back = std::make_pair(at_start, gap);
+        }
+      }
+      // No vertex there (anonymised patterns lose the vertices that only split an edge where a
+      // seam ends): the collar's length decides, at the one end that is at no corner.
+      const bool start_free = !near_corner(by, cy, y.start_cm, o.at_corner_cm);
+      const bool end_free = !near_corner(by, cy, by.wrap(y.start_cm + y.length_cm), o.at_corner_cm);
+      if (!back && o.pull_back_by_length && start_free != end_free) back = std::make_pair(start_free, missing);
+      if (!back) continue;
+      const BoundaryInterval freed = back->first ? BoundaryInterval{y.start_cm, back->second}
+                                                 : BoundaryInterval{by.wrap(y.start_cm + y.length_cm - back->second),
+                                                                    back->second};
+      {
+        Seam& m = seams[i];
+        BoundaryInterval& shrink = a_shorter ? m.b : m.a;
+        if (back->first) shrink.start_cm = by.wrap(shrink.start_cm + back->second);
+        shrink.length_cm -= back->second;
+      }
+      ++moved;
+      if (o.give_back) give_back(seams, i, py, freed, back->first, collar, boundaries, o);
+      continue;
+    }
+    // The longer side runs corner to corner: it is the whole edge, the shorter side stopped short.
+    if (!y_whole) continue;
     // Carried on at the end (or start) that then lands on a corner of its panel.
     std::optional<BoundaryInterval> best;
     double best_miss = o.at_corner_cm;
     for (const bool at_start : {true, false}) {
       const double end = at_start ? x.start_cm : bx.wrap(x.start_cm + x.length_cm);
       if (near_corner(bx, cx, end, o.at_corner_cm)) continue;
-      for (double c : cx) {
+      for (double c : vx) {
         const double gap = at_start ? bx.forward_distance(c, end) : bx.forward_distance(end, c);
         if (std::abs(gap - missing) > best_miss || gap < 1e-6) continue;
         const BoundaryInterval added = at_start ? BoundaryInterval{c, gap} : BoundaryInterval{end, gap};

@@ -117,7 +117,7 @@ TEST(UngatherCollarSeams, CarriesTheNecklineOnOntoItsCornerAndTrimsTheSeamThatTo
   // from the torso to panel 1 runs on from 124 over the corner at 130 (26 cm, reversed: the torso's
   // 124 meets panel 1's 136).
   std::vector<Seam> seams{make_seam(0, 90, 34, 2, 0, 40), make_seam(0, 124, 26, 1, 110, 26)};
-  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, f.collar), 1);
+  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, f.corners, f.collar), 1);
   EXPECT_NEAR(seams[0].a.start_cm, 90.0, 1e-9);
   EXPECT_NEAR(seams[0].a.length_cm, 40.0, 1e-9);
   EXPECT_NEAR(seams[0].b.length_cm, 40.0, 1e-9);
@@ -125,11 +125,11 @@ TEST(UngatherCollarSeams, CarriesTheNecklineOnOntoItsCornerAndTrimsTheSeamThatTo
   EXPECT_NEAR(seams[1].a.length_cm, 20.0, 1e-9);
   EXPECT_NEAR(seams[1].b.start_cm, 110.0, 1e-9);  // … and its partner the 6 cm they met (its end)
   EXPECT_NEAR(seams[1].b.length_cm, 20.0, 1e-9);
-  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, f.collar), 0);  // nothing left to do
+  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, f.corners, f.collar), 0);  // nothing left to do
   // A neighbour that ran past the corner on the torso only (26 cm against 20) keeps its partner
   // side whole: the cut ungathers it.
   std::vector<Seam> gathered{make_seam(0, 90, 34, 2, 0, 40), make_seam(0, 124, 26, 1, 110, 20)};
-  EXPECT_EQ(ungather_collar_seams(gathered, f.boundaries, f.corners, f.collar), 1);
+  EXPECT_EQ(ungather_collar_seams(gathered, f.boundaries, f.corners, f.corners, f.collar), 1);
   EXPECT_NEAR(gathered[1].a.start_cm, 130.0, 1e-9);
   EXPECT_NEAR(gathered[1].a.length_cm, 20.0, 1e-9);
   EXPECT_NEAR(gathered[1].b.start_cm, 110.0, 1e-9);
@@ -140,25 +140,69 @@ TEST(UngatherCollarSeams, ExtendsAtTheEndThatLandsOnACorner) {
   CollarFixture f;
   // Short at its start: [96, 34] carried back onto the corner at 90 (free boundary there).
   std::vector<Seam> seams{make_seam(0, 96, 34, 2, 0, 40)};
-  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, f.collar), 1);
+  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, f.corners, f.collar), 1);
   EXPECT_NEAR(seams[0].a.start_cm, 90.0, 1e-9);
   EXPECT_NEAR(seams[0].a.length_cm, 40.0, 1e-9);
+}
+
+TEST(UngatherCollarSeams, PullsALongSideBackOntoAVertexItRanPast) {
+  CollarFixture f;
+  // The torso's side ran 6 cm past the neckline's start (84 instead of 90) into the seam before
+  // it; the collar's side is its whole edge. The neckline starts at a gentle vertex (90 is no
+  // corner here, only a vertex): pulled back onto it, nothing else changes.
+  std::vector<std::vector<double>> corners{{0, 40, 130}, {0, 30, 80, 110}, {0, 40, 42, 82}};
+  // The seam before it, which ends where the neckline started (84; reversed, its partner side
+  // starts there), gets the 6 cm back on both sides.
+  std::vector<Seam> seams{make_seam(0, 84, 46, 2, 0, 40), make_seam(0, 60, 24, 1, 116, 24)};
+  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, corners, f.corners, f.collar), 1);
+  EXPECT_NEAR(seams[0].a.start_cm, 90.0, 1e-9);
+  EXPECT_NEAR(seams[0].a.length_cm, 40.0, 1e-9);
+  EXPECT_NEAR(seams[1].a.start_cm, 60.0, 1e-9);
+  EXPECT_NEAR(seams[1].a.length_cm, 30.0, 1e-9);
+  EXPECT_NEAR(seams[1].b.start_cm, 110.0, 1e-9);
+  EXPECT_NEAR(seams[1].b.length_cm, 30.0, 1e-9);
+  // Without give_back, or where the partner's stretch is sewn already, the neighbour stays.
+  CollarUngatherOptions keep;
+  keep.give_back = false;
+  std::vector<Seam> kept_back{make_seam(0, 84, 46, 2, 0, 40), make_seam(0, 60, 24, 1, 116, 24)};
+  EXPECT_EQ(ungather_collar_seams(kept_back, f.boundaries, corners, f.corners, f.collar, keep), 1);
+  EXPECT_NEAR(kept_back[1].a.length_cm, 24.0, 1e-9);
+  std::vector<Seam> taken{make_seam(0, 84, 46, 2, 0, 40), make_seam(0, 60, 24, 1, 116, 24),
+                          make_seam(1, 108, 4, 0, 0, 4)};
+  EXPECT_EQ(ungather_collar_seams(taken, f.boundaries, corners, f.corners, f.collar), 1);
+  EXPECT_NEAR(taken[1].a.length_cm, 24.0, 1e-9);
+  CollarUngatherOptions no_pull;
+  no_pull.pull_back = false;
+  std::vector<Seam> kept{make_seam(0, 84, 46, 2, 0, 40)};
+  EXPECT_EQ(ungather_collar_seams(kept, f.boundaries, corners, f.corners, f.collar, no_pull), 0);
+  // With no vertex to land on, the collar's length decides at the end that is at no corner …
+  std::vector<Seam> by_length{make_seam(0, 84, 46, 2, 0, 40)};
+  EXPECT_EQ(ungather_collar_seams(by_length, f.boundaries, corners, corners, f.collar), 1);
+  EXPECT_NEAR(by_length[0].a.start_cm, 90.0, 1e-9);
+  EXPECT_NEAR(by_length[0].a.length_cm, 40.0, 1e-9);
+  // … but not when neither end is at a corner, nor with pull_back_by_length off.
+  std::vector<Seam> loose{make_seam(0, 83, 46, 2, 0, 40)};
+  EXPECT_EQ(ungather_collar_seams(loose, f.boundaries, corners, corners, f.collar), 0);
+  CollarUngatherOptions no_length;
+  no_length.pull_back_by_length = false;
+  std::vector<Seam> none{make_seam(0, 84, 46, 2, 0, 40)};
+  EXPECT_EQ(ungather_collar_seams(none, f.boundaries, corners, corners, f.collar, no_length), 0);
 }
 
 TEST(UngatherCollarSeams, LeavesWhatIsNoCollarSeamOrWouldNotLandOnACorner) {
   CollarFixture f;
   const std::vector<bool> none(3, false);
   std::vector<Seam> seams{make_seam(0, 90, 34, 2, 0, 40)};
-  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, none), 0);  // no collar
+  EXPECT_EQ(ungather_collar_seams(seams, f.boundaries, f.corners, f.corners, none), 0);  // no collar
   std::vector<Seam> mid{make_seam(0, 93, 34, 2, 0, 40)};  // either end 3 cm from a corner, 6 missing
-  EXPECT_EQ(ungather_collar_seams(mid, f.boundaries, f.corners, f.collar), 0);
+  EXPECT_EQ(ungather_collar_seams(mid, f.boundaries, f.corners, f.corners, f.collar), 0);
   std::vector<Seam> partial{make_seam(0, 90, 34, 2, 3, 37)};  // the collar's side is no whole edge
-  EXPECT_EQ(ungather_collar_seams(partial, f.boundaries, f.corners, f.collar), 0);
+  EXPECT_EQ(ungather_collar_seams(partial, f.boundaries, f.corners, f.corners, f.collar), 0);
   // The neighbour would keep under 2 cm of its side.
   std::vector<Seam> small{make_seam(0, 90, 34, 2, 0, 40), make_seam(0, 124, 7, 1, 110, 7)};
-  EXPECT_EQ(ungather_collar_seams(small, f.boundaries, f.corners, f.collar), 0);
+  EXPECT_EQ(ungather_collar_seams(small, f.boundaries, f.corners, f.corners, f.collar), 0);
   EXPECT_NEAR(small[1].a.length_cm, 7.0, 1e-9);
-  EXPECT_THROW(ungather_collar_seams(seams, f.boundaries, f.corners, {true}), std::exception);
+  EXPECT_THROW(ungather_collar_seams(seams, f.boundaries, f.corners, f.corners, {true}), std::exception);
 }
 
 }  // namespace
