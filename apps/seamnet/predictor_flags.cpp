@@ -56,8 +56,8 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                "keep collar pieces sewn each to the other's neckline with lengths that disagree, instead of exchanging "
                "their partners where the lengths then agree (ablation)");
   cmd.add_flag("--no-collar-ungather", f.no_collar_ungather,
-               "keep collar seams gathered where their shorter side stops short of a corner, instead of carrying it on "
-               "onto that corner (ablation)");
+               "keep collar seams gathered where one side stops short of a vertex or runs past one, instead of "
+               "carrying it on or pulling it back onto that vertex (ablation)");
   cmd.add_flag("--no-short-edges", f.no_short_edges,
                "drop runs under the minimum length even when they snap to a whole short edge, such as a collar's tip "
                "(ablation)");

@@ -204,9 +204,9 @@ int ungather_collar_seams(std::vector<Seam>& seams, const std::vector<Boundary>&
     const bool y_whole = near_corner(by, cy, y.start_cm, o.at_corner_cm) &&
                          near_corner(by, cy, by.wrap(y.start_cm + y.length_cm), o.at_corner_cm);
     if (x_whole && !y_whole && o.pull_back) {
-      // The shorter side is the whole edge, the longer ran past a corner: pulled back onto it at
-      // the end where the excess then lands on a corner (nothing else changes).
-      std::optional<std::pair<bool, double>> back;  // (at start, corner)
+      // The shorter side is the whole edge, the longer ran past a vertex: pulled back onto it at
+      // the end (at no corner) where the excess then lands on a vertex.
+      std::optional<std::pair<bool, double>> back;  // (at its start, by how much)
       double back_miss = o.at_corner_cm;
       for (const bool at_start : {true, false}) {
         const double end = at_start ? y.start_cm : by.wrap(y.start_cm + y.length_cm);
@@ -239,7 +239,7 @@ int ungather_collar_seams(std::vector<Seam>& seams, const std::vector<Boundary>&
     }
     // The longer side runs corner to corner: it is the whole edge, the shorter side stopped short.
     if (!y_whole) continue;
-    // Carried on at the end (or start) that then lands on a corner of its panel.
+    // Carried on at the end (or start) that then lands on a vertex of its panel.
     std::optional<BoundaryInterval> best;
     double best_miss = o.at_corner_cm;
     for (const bool at_start : {true, false}) {

@@ -310,8 +310,9 @@ struct PredictorOptions {
   bool collar_exchange = true;
   double collar_exchange_mismatch = 0.2;
   double collar_exchange_agreement = 0.1;
-  /// Collar seams left gathered carried on onto the corner their shorter side stopped short of,
-  /// taking the stretch from the neighbouring seam (ungather_collar_seams, reconstruct/corners.h).
+  /// Collar seams left gathered carried on onto the vertex their shorter side stopped short of,
+  /// taking the stretch from the neighbouring seam, or pulled back onto the vertex their longer
+  /// side ran past (ungather_collar_seams, reconstruct/corners.h; docs/RESULTS.md "Session 28").
   bool collar_ungather = true;
   CollarUngatherOptions collar_ungather_options;
   CornerExtensionOptions corner_extension;

@@ -50,8 +50,8 @@ struct CollarUngatherOptions {
   double at_corner_cm = 0.5;
   /// A neighbouring seam keeps at least this much of the side it gives up (cm).
   double min_left_cm = 2.0;
-  /// Where the shorter side is the whole edge and the longer ran past a corner, the longer is
-  /// pulled back onto that corner instead.
+  /// Where the shorter side is the whole edge and the longer ran past a vertex, the longer is
+  /// pulled back onto that vertex instead.
   bool pull_back = true;
   /// … and where no vertex is in reach of the end that runs past, by the excess alone when the
   /// side's other end is at a corner.
@@ -68,12 +68,13 @@ struct CollarUngatherOptions {
 /// 1,483 in the corpus, docs/RESULTS.md "Session 27"). A seam between a collar (`collar[p]`) and
 /// another panel whose longer side runs corner to corner and whose shorter side is more than
 /// `min_gathering` shorter and stops short of a corner at one end is carried on there, by the
-/// length it lacks, onto that corner — the neckline's end that the centre-front or shoulder seam
+/// length it lacks, onto a vertex — the neckline's end that the centre-front or shoulder seam
 /// took (or, with `pull_back`, where the shorter side runs corner to corner and the longer one
-/// ran past a corner by the excess, the longer is pulled back onto it). Neighbouring seams that
-/// sewed a stretch given to the collar seam lose it at their end; their partner side loses
-/// as much at the end that meets it, but never gets shorter than the side that is left (a
-/// neighbour that ran past the corner on one side only was gathered by it). Returns the number of seams changed (call classify_seams after).
+/// ran past a vertex by the excess, the longer is pulled back onto it, and with `give_back` the
+/// seam that ended there gets the stretch). Neighbouring seams that sewed a stretch given to the
+/// collar seam lose it at their end; their partner side loses as much at the end that meets it,
+/// but never gets shorter than the side that is left (a neighbour that ran past the corner on one
+/// side only was gathered by it). Returns the number of seams changed (call classify_seams after).
 int ungather_collar_seams(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                           const std::vector<std::vector<double>>& corners,
                           const std::vector<std::vector<double>>& vertices, const std::vector<bool>& collar,
