@@ -2429,6 +2429,8 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   }
   // Each panel's corners (stored-loop positions), for the collar, ring and corner steps.
   const std::vector<std::vector<double>> corners = real_vertices(canon, options_.reconstruct.corner_turn_deg);
+  // … and its vertices with a gentler turn, for the twin lengths and the collar steps.
+  const std::vector<std::vector<double>> vertices = real_vertices(canon, options_.twins.vertex_turn_deg);
   if (options_.collar_edge_probability > 0) {
     std::vector<double> loop_length;
     for (const Boundary& b : boundaries) loop_length.push_back(b.length());
@@ -2453,7 +2455,6 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     const std::vector<double>& area = sizes.second;
     TwinOptions twins = options_.twins;
     twins.by_loop_direction &= loops;
-    const std::vector<std::vector<double>> vertices = real_vertices(canon, options_.twins.vertex_turn_deg);
     const std::vector<int> copies = options_.tubes_by_loop_direction ? interchangeable : std::vector<int>();
     resolve_twin_claims(evidence, perimeter, area, vertices, pattern, boundaries, options_.reconstruct, twins, copies,
                         nullptr, out.labels);
@@ -2477,8 +2478,8 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   dbg("reconstruct");
   int added = 0;
   if (options_.collar_ungather)
-    added += ungather_collar_seams(rec.seams, boundaries, corners, real_vertices(canon, options_.twins.vertex_turn_deg),
-                                   collars(out.labels), options_.collar_ungather_options);
+    added += ungather_collar_seams(rec.seams, boundaries, corners, vertices, collars(out.labels),
+                                   options_.collar_ungather_options);
   // Each panel's mirror image (itself, its twin or none), for the sides and mirror completion.
   const std::vector<MirrorImage> images = options_.sides_apart || options_.mirror_seams
                                               ? mirror_images(pattern, boundaries, sleeves(out.labels), options_.symmetry)
