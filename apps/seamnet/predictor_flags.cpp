@@ -58,6 +58,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-collar-ungather", f.no_collar_ungather,
                "keep collar seams gathered where one side stops short of a vertex or runs past one, instead of "
                "carrying it on or pulling it back onto that vertex (ablation)");
+  cmd.add_flag("--no-alike-centres", f.no_alike_centres,
+               "leave two alike collar or bodice pieces unsewn to each other even where a sure pair's map lights a "
+               "free edge of each, such as a collar's two back halves at the centre back (ablation)");
   cmd.add_flag("--no-short-edges", f.no_short_edges,
                "drop runs under the minimum length even when they snap to a whole short edge, such as a collar's tip "
                "(ablation)");
@@ -166,6 +169,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.twins.collar_lengths = !f.no_collar_lengths;
   po.collar_exchange = !f.no_collar_exchange;
   po.collar_ungather = !f.no_collar_ungather;
+  po.alike_centres = !f.no_alike_centres;
   po.reconstruct.short_whole_edges = !f.no_short_edges;
   po.copies_by_loop_direction = !f.no_loop_direction;
   po.labels_by_loop_direction = !f.no_loop_direction;

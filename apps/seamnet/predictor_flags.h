@@ -29,6 +29,7 @@ struct PredictorFlags {
   bool no_collar_lengths = false;
   bool no_collar_exchange = false;
   bool no_collar_ungather = false;
+  bool no_alike_centres = false;
   bool no_short_edges = false;
   double corner_reach_cm = -1;
   bool no_twin_candidates = false;

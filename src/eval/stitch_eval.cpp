@@ -176,6 +176,27 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
             mine[{kinds[static_cast<size_t>(key.first)], kinds[static_cast<size_t>(key.second)]}] = v;
           add_tally(parts[t].by_names, mine);
           parts[t].per_garment_by_names.emplace_back(files[i], std::move(mine));
+          // Missed and false pairs under the renaming, named by the file's panel names.
+          auto name_of = [&](int k) {
+            return named[static_cast<size_t>(order.empty() ? k : order[static_cast<size_t>(k)])].name;
+          };
+          auto pairs_of = [&](const std::vector<Seam>& seams) {
+            std::set<std::pair<std::string, std::string>> out;
+            for (const Seam& s : seams)
+              if (s.panel_a != s.panel_b) {
+                std::string a = name_of(s.panel_a), b = name_of(s.panel_b);
+                if (b < a) std::swap(a, b);
+                out.insert({a, b});
+              }
+            return out;
+          };
+          const auto gp = pairs_of(gt), pp = pairs_of(perm.empty() ? pred : permute_seams(pred, perm, canon));
+          StitchEvalResult::PairErrors errors;
+          for (const auto& k : gp)
+            if (!pp.count(k)) errors.missed.push_back(k);
+          for (const auto& k : pp)
+            if (!gp.count(k)) errors.false_pairs.push_back(k);
+          parts[t].per_garment_pairs.emplace_back(files[i], std::move(errors));
         }
         parts[t].per_garment_f1_interchangeable.emplace_back(files[i], score(ci).point_f1);
         if (*std::max_element(group.begin(), group.end()) + 1 < static_cast<int>(group.size()))
@@ -204,6 +225,7 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
     add_tally(out.by_names, p.by_names);
     out.per_garment_by_names.insert(out.per_garment_by_names.end(), p.per_garment_by_names.begin(),
                                     p.per_garment_by_names.end());
+    out.per_garment_pairs.insert(out.per_garment_pairs.end(), p.per_garment_pairs.begin(), p.per_garment_pairs.end());
     out.garments_with_congruent += p.garments_with_congruent;
     out.garments_renamed += p.garments_renamed;
     out.patterns += p.patterns;
@@ -295,6 +317,14 @@ Json stitch_scores_json(const StitchEvalResult& r) {
     Json per = Json::object();
     for (const auto& [f, tally] : r.per_garment_by_names) per[f] = tally_json(tally);
     j["garments_by_names"] = per;
+    Json pairs = Json::object();
+    for (const auto& [f, e] : r.per_garment_pairs) {
+      Json missed = Json::array(), false_pairs = Json::array();
+      for (const auto& [a, b] : e.missed) missed.push_back({a, b});
+      for (const auto& [a, b] : e.false_pairs) false_pairs.push_back({a, b});
+      pairs[f] = {{"missed", missed}, {"false", false_pairs}};
+    }
+    j["garments_pairs"] = pairs;
   }
   return j;
 }

@@ -2402,6 +2402,8 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     evidence.push_back(std::move(e));
   }
   debug_dump("raw", evidence, pattern, options_.reconstruct.threshold);
+  // The maps as read, before the twin and exclusive steps share them out (sew_alike_centres).
+  const std::vector<PairEvidence> raw_evidence = options_.alike_centres ? evidence : std::vector<PairEvidence>();
   // Pairs that are candidates only as twins wait aside: each meets only the pair that made it, in
   // the twins' claims below.
   std::vector<PairEvidence> twin_added;
@@ -2509,6 +2511,17 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   if (options_.mirror_seams)
     added += complete_by_symmetry(rec.seams, boundaries, images, options_.symmetry);
   dbg("mirror");
+  if (options_.alike_centres) {
+    std::vector<bool> eligible = collars(out.labels);
+    std::vector<double> areas;
+    for (size_t i = 0; i < static_cast<size_t>(n); ++i) {
+      eligible[i] = eligible[i] || is_bodice(out.labels[i]);
+      areas.push_back(pattern.panels[i].signed_area());
+    }
+    added += sew_alike_centres(rec.seams, boundaries, areas, corners, raw_evidence, eligible,
+                               options_.alike_centre_options, options_.directions);
+  }
+  dbg("alike centres");
   if (options_.extend_to_corners)
     added += extend_to_corners(rec.seams, boundaries, corners, options_.corner_extension);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);

@@ -288,4 +288,106 @@ int ungather_collar_seams(std::vector<Seam>& seams, const std::vector<Boundary>&
   return moved;
 }
 
+namespace {
+
+// One corner-to-corner edge of a panel that no seam sews and its pair's map lights.
+struct LitEdge {
+  BoundaryInterval edge;
+  double lit_share = 0, mean = 0;
+};
+
+// The free edges of panel `p` that `reading` (the pair's map at p's samples) lights.
+std::vector<LitEdge> lit_free_edges(const std::vector<Seam>& seams, int p, const Boundary& b,
+                                    const std::vector<double>& corners, const BoundaryEvidence& reading,
+                                    const AlikeCentreOptions& o) {
+  std::vector<LitEdge> out;
+  if (corners.size() < 2) return out;
+  std::vector<double> c = corners;
+  std::sort(c.begin(), c.end());
+  const double loop = b.length();
+  for (size_t j = 0; j < c.size(); ++j) {
+    const BoundaryInterval edge{c[j], b.forward_distance(c[j], c[(j + 1) % c.size()])};
+    if (edge.length_cm < o.min_edge_cm) continue;
+    double sewn = 0;
+    for (const Seam& s : seams) {
+      if (s.panel_a == p) sewn += interval_overlap(s.a, edge, loop);
+      if (s.panel_b == p) sewn += interval_overlap(s.b, edge, loop);
+    }
+    if (sewn > o.max_sewn_share * edge.length_cm) continue;
+    int count = 0, lit = 0;
+    double sum = 0;
+    for (size_t i = 0; i < reading.position_cm.size(); ++i) {
+      if (b.forward_distance(edge.start_cm, reading.position_cm[i]) >= edge.length_cm) continue;
+      ++count;
+      if (reading.prob[i] >= o.threshold) ++lit, sum += reading.prob[i];
+    }
+    if (lit == 0 || lit < o.min_lit_share * count) continue;
+    out.push_back({edge, static_cast<double>(lit) / count, sum / lit});
+  }
+  return out;
+}
+
+}  // namespace
+
+int sew_alike_centres(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                      const std::vector<double>& areas, const std::vector<std::vector<double>>& corners,
+                      const std::vector<PairEvidence>& evidence, const std::vector<bool>& eligible,
+                      const AlikeCentreOptions& o, const DirectionOptions& directions) {
+  const size_t n = boundaries.size();
+  SEAMNET_CHECK(areas.size() == n && corners.size() == n && eligible.size() == n,
+                "sew_alike_centres: " << areas.size() << " areas, " << corners.size() << " corner lists and "
+                                      << eligible.size() << " flags for " << n << " boundaries");
+  auto alike = [&](double x, double y) {
+    return std::abs(std::abs(x) - std::abs(y)) <= o.max_size_mismatch * std::max(std::abs(x), std::abs(y));
+  };
+  int added = 0;
+  for (const PairEvidence& e : evidence) {
+    const int a = e.panel_a, b = e.panel_b;
+    if (a == b || a < 0 || b < 0 || static_cast<size_t>(a) >= n || static_cast<size_t>(b) >= n) continue;
+    if (!eligible[static_cast<size_t>(a)] || !eligible[static_cast<size_t>(b)]) continue;
+    if (e.pair_probability < o.min_pair_probability) continue;
+    const Boundary& ba = boundaries[static_cast<size_t>(a)];
+    const Boundary& bb = boundaries[static_cast<size_t>(b)];
+    if (!alike(ba.length(), bb.length()) || !alike(areas[static_cast<size_t>(a)], areas[static_cast<size_t>(b)]))
+      continue;
+    const bool sewn = std::any_of(seams.begin(), seams.end(), [&](const Seam& s) {
+      return (s.panel_a == a && s.panel_b == b) || (s.panel_a == b && s.panel_b == a);
+    });
+    if (sewn) continue;
+    const std::vector<LitEdge> ea = lit_free_edges(seams, a, ba, corners[static_cast<size_t>(a)], e.a, o);
+    const std::vector<LitEdge> eb = lit_free_edges(seams, b, bb, corners[static_cast<size_t>(b)], e.b, o);
+    const LitEdge* best_a = nullptr;
+    const LitEdge* best_b = nullptr;
+    double best = -1;
+    for (const LitEdge& x : ea)
+      for (const LitEdge& y : eb) {
+        const double la = x.edge.length_cm, lb = y.edge.length_cm;
+        if (std::abs(la - lb) > o.max_length_mismatch * std::max(la, lb)) continue;
+        const double score = std::min(x.lit_share, y.lit_share) + 1e-3 * (x.mean + y.mean);
+        if (score > best) best = score, best_a = &x, best_b = &y;
+      }
+    if (!best_a) continue;
+    Seam s;
+    s.panel_a = a;
+    s.panel_b = b;
+    s.a = best_a->edge;
+    s.b = best_b->edge;
+    s.confidence = e.pair_probability * 0.5 * (best_a->mean + best_b->mean);
+    // Point to mirror point: two loops drawn the same way round (a mirror image's vertices in
+    // reverse order) run opposite ways along the centre line, start to end; a start-to-start
+    // reading of the junctions says the pieces around it were read the other way round (a
+    // symmetric collar back's two tips, which no outline tells apart).
+    s.reversed = (areas[static_cast<size_t>(a)] > 0) == (areas[static_cast<size_t>(b)] > 0);
+    seams.push_back(s);
+    const size_t k = seams.size() - 1;
+    if (junction_agreement(seams, k, s.reversed, boundaries, directions) <
+        junction_agreement(seams, k, !s.reversed, boundaries, directions)) {
+      seams.pop_back();
+      continue;
+    }
+    ++added;
+  }
+  return added;
+}
+
 }  // namespace seamnet

@@ -267,6 +267,9 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   check predict-no-collar-ungather 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ncu.json" --no-collar-ungather -j 1
   cmp -s "$TMP/pred.json" "$TMP/pred_ncu.json" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-collar-ungather: output differs without collars"; }
+  check predict-no-alike-centres 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nac.json" --no-alike-centres -j 1
+  cmp -s "$TMP/pred.json" "$TMP/pred_nac.json" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL predict-no-alike-centres: output differs without alike collar or bodice halves"; }
   check predict-no-short-edges 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nse.json" --no-short-edges -j 1
   [ -s "$TMP/pred_nse.json" ] && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-short-edges: no output"; }

@@ -1,5 +1,6 @@
 // extend_to_corners: seam sides that stop short of a corner are carried on to it;
-// ungather_collar_seams: collar seams carried on onto a corner, taking the stretch from a neighbour.
+// ungather_collar_seams: collar seams carried on onto a corner, taking the stretch from a neighbour;
+// sew_alike_centres: two alike halves sewn along their centre line.
 #include "seamnet/reconstruct/corners.h"
 
 #include <gtest/gtest.h>
@@ -205,5 +206,121 @@ TEST(UngatherCollarSeams, LeavesWhatIsNoCollarSeamOrWouldNotLandOnACorner) {
   EXPECT_THROW(ungather_collar_seams(seams, f.boundaries, f.corners, f.corners, {true}), std::exception);
 }
 
+// Two collar back halves drawn counter-clockwise, each the other's mirror image about x = 30:
+// panel 0 has its neck [0, 20], front tip [20, 25.385] (slanted), top [25.385, 43.385] and centre
+// back [43.385, 48.385] (x = 0); panel 1 its neck [0, 20], centre back [20, 25] (x = 60), top
+// [25, 43] and front tip [43, 48.385]. Panels 2 and 3 are a torso each.
+struct AlikeFixture {
+  Pattern pattern;
+  std::vector<Boundary> boundaries;
+  std::vector<double> areas;
+  const double tip = std::sqrt(29.0);
+  std::vector<std::vector<double>> corners;
+  std::vector<bool> eligible{true, true, true, true};
+  std::vector<PairEvidence> evidence;
+  AlikeFixture() {
+    pattern.panels = {testing_patterns::polygon("back_l", {{0, 0}, {20, 0}, {18, 5}, {0, 5}}),
+                      testing_patterns::polygon("back_r", {{40, 0}, {60, 0}, {60, 5}, {42, 5}}),
+                      rect("torso_l", 0, 20, 40, 50), rect("torso_r", 100, 20, 40, 50)};
+    boundaries = make_boundaries(pattern);
+    for (const Panel& p : pattern.panels) areas.push_back(p.signed_area());
+    corners = {{0, 20, 20 + tip, 38 + tip}, {0, 20, 25, 43}, {0, 40, 90, 130}, {0, 40, 90, 130}};
+    // The pair's map lights both halves' centre back and both front tips at 0.8.
+    PairEvidence e;
+    e.panel_a = 0;
+    e.panel_b = 1;
+    e.pair_probability = 0.95;
+    auto light = [&](BoundaryEvidence& r, double loop, std::vector<std::pair<double, double>> lit) {
+      for (double x = 0.25; x < loop; x += 0.5) {
+        r.position_cm.push_back(x);
+        bool on = false;
+        for (const auto& [from, to] : lit) on = on || (x > from && x < to);
+        r.prob.push_back(on ? 0.8f : 0.05f);
+      }
+    };
+    light(e.a, boundaries[0].length(), {{20, 20 + tip}, {38 + tip, 43 + tip}});
+    light(e.b, boundaries[1].length(), {{20, 25}, {43, 43 + tip}});
+    evidence.push_back(e);
+  }
+  // The front tips taken by other seams (as the collar fronts do).
+  std::vector<Seam> tips_sewn() const {
+    return {make_seam(0, 20, tip, 2, 0, tip), make_seam(1, 43, tip, 3, 0, tip)};
+  }
+};
+
+TEST(SewAlikeCentres, SewsTheFreeLitEdgesPointToMirrorPoint) {
+  AlikeFixture f;
+  std::vector<Seam> seams = f.tips_sewn();
+  EXPECT_EQ(sew_alike_centres(seams, f.boundaries, f.areas, f.corners, f.evidence, f.eligible), 1);
+  ASSERT_EQ(seams.size(), 3u);
+  const Seam& s = seams[2];
+  EXPECT_EQ(s.panel_a, 0);
+  EXPECT_EQ(s.panel_b, 1);
+  EXPECT_NEAR(s.a.start_cm, 38 + f.tip, 1e-9);
+  EXPECT_NEAR(s.a.length_cm, 5.0, 1e-9);
+  EXPECT_NEAR(s.b.start_cm, 20.0, 1e-9);
+  EXPECT_NEAR(s.b.length_cm, 5.0, 1e-9);
+  // Panel 0's centre runs from (0, 5) down, panel 1's from (60, 0) up: start meets end.
+  EXPECT_TRUE(s.reversed);
+  EXPECT_NEAR(s.confidence, 0.95 * 0.8, 1e-6);
+  // Sewn to each other now: nothing more.
+  EXPECT_EQ(sew_alike_centres(seams, f.boundaries, f.areas, f.corners, f.evidence, f.eligible), 0);
+  // One half drawn clockwise: its loop runs along the centre the other way, start meets start.
+  AlikeFixture g;
+  g.areas[1] = -g.areas[1];
+  std::vector<Seam> turned = g.tips_sewn();
+  EXPECT_EQ(sew_alike_centres(turned, g.boundaries, g.areas, g.corners, g.evidence, g.eligible), 1);
+  EXPECT_FALSE(turned[2].reversed);
+}
+
+TEST(SewAlikeCentres, LeavesUnsurePairsUnlikePanelsSewnEdgesAndJunctionsThatDisagree) {
+  {
+    AlikeFixture f;
+    f.evidence[0].pair_probability = 0.5;
+    std::vector<Seam> seams = f.tips_sewn();
+    EXPECT_EQ(sew_alike_centres(seams, f.boundaries, f.areas, f.corners, f.evidence, f.eligible), 0);
+  }
+  {
+    AlikeFixture f;
+    f.eligible[1] = false;
+    std::vector<Seam> seams = f.tips_sewn();
+    EXPECT_EQ(sew_alike_centres(seams, f.boundaries, f.areas, f.corners, f.evidence, f.eligible), 0);
+  }
+  {
+    AlikeFixture f;
+    f.areas[1] *= 1.05;  // not alike
+    std::vector<Seam> seams = f.tips_sewn();
+    EXPECT_EQ(sew_alike_centres(seams, f.boundaries, f.areas, f.corners, f.evidence, f.eligible), 0);
+  }
+  {
+    AlikeFixture f;
+    std::vector<Seam> seams = f.tips_sewn();
+    seams.push_back(make_seam(0, 38 + f.tip, 2, 2, 50, 2));  // 2 of the 5 cm sewn: not free
+    EXPECT_EQ(sew_alike_centres(seams, f.boundaries, f.areas, f.corners, f.evidence, f.eligible), 0);
+  }
+  {
+    AlikeFixture f;
+    for (size_t i = 0; i < f.evidence[0].b.prob.size(); ++i)  // half of panel 1's centre unlit
+      if (f.evidence[0].b.position_cm[i] > 22.5 && f.evidence[0].b.position_cm[i] < 25) f.evidence[0].b.prob[i] = 0.1f;
+    std::vector<Seam> seams = f.tips_sewn();
+    EXPECT_EQ(sew_alike_centres(seams, f.boundaries, f.areas, f.corners, f.evidence, f.eligible), 0);
+  }
+  {
+    // The tops sewn to torsos that are sewn to each other, at the ends that meet start to start
+    // (panel 0's top ends where its centre starts, panel 1's neck where its centre starts): the
+    // pieces were read the other way round, and no centre is sewn.
+    AlikeFixture f;
+    std::vector<Seam> seams = f.tips_sewn();
+    seams.push_back(make_seam(0, 20 + f.tip, 18, 2, 90, 18));
+    seams.push_back(make_seam(1, 0, 20, 3, 90, 20));
+    seams.push_back(make_seam(2, 40, 50, 3, 130, 50));
+    EXPECT_EQ(sew_alike_centres(seams, f.boundaries, f.areas, f.corners, f.evidence, f.eligible), 0);
+  }
+  AlikeFixture f;
+  std::vector<Seam> seams;
+  EXPECT_THROW(sew_alike_centres(seams, f.boundaries, {1.0}, f.corners, f.evidence, f.eligible), std::exception);
+}
+
 }  // namespace
 }  // namespace seamnet
+

@@ -36,6 +36,13 @@ struct StitchEvalResult {
   using NameTally = std::map<std::pair<std::string, std::string>, std::array<long, 4>>;
   NameTally by_names;
   std::vector<std::pair<std::string, NameTally>> per_garment_by_names;
+  /// With by_names, per garment: the sewn pairs of different panels (the files' panel names, lower
+  /// name first) that the prediction misses and those it sews falsely, under the renaming that
+  /// counts_interchangeable scored: which pairs lose the connectivity F1.
+  struct PairErrors {
+    std::vector<std::pair<std::string, std::string>> missed, false_pairs;
+  };
+  std::vector<std::pair<std::string, PairErrors>> per_garment_pairs;
   int patterns = 0;
   std::vector<std::pair<std::string, std::string>> failures;  ///< file, message
   std::vector<std::pair<std::string, double>> per_garment_f1;  ///< file, point F1

@@ -315,6 +315,11 @@ struct PredictorOptions {
   /// side ran past (ungather_collar_seams, reconstruct/corners.h; docs/RESULTS.md "Session 28").
   bool collar_ungather = true;
   CollarUngatherOptions collar_ungather_options;
+  /// Two alike collar or bodice pieces that a sure pair's map lights on a free edge each, but that
+  /// are not sewn to each other, sewn there (sew_alike_centres, reconstruct/corners.h): a
+  /// collar's two back halves at the centre back.
+  bool alike_centres = true;
+  AlikeCentreOptions alike_centre_options;
   CornerExtensionOptions corner_extension;
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
   /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass, a

@@ -24,6 +24,8 @@
 #include <vector>
 
 #include "seamnet/geometry/boundary.h"
+#include "seamnet/reconstruct/directions.h"
+#include "seamnet/reconstruct/reconstruct.h"
 #include "seamnet/seams/seam.h"
 
 namespace seamnet {
@@ -79,5 +81,39 @@ int ungather_collar_seams(std::vector<Seam>& seams, const std::vector<Boundary>&
                           const std::vector<std::vector<double>>& corners,
                           const std::vector<std::vector<double>>& vertices, const std::vector<bool>& collar,
                           const CollarUngatherOptions& options = {});
+
+struct AlikeCentreOptions {
+  /// The pair's stage-1 probability must be at least this.
+  double min_pair_probability = 0.9;
+  /// A sample of the pair's map is lit at this value …
+  double threshold = 0.5;
+  /// … and an edge is lit when at least this share of its samples are, on each panel.
+  double min_lit_share = 0.6;
+  /// The two edges' lengths differ by at most this share of the longer.
+  double max_length_mismatch = 0.05;
+  /// An edge is free when the seams cover at most this share of it.
+  double max_sewn_share = 0.1;
+  /// Edges shorter than this (cm) are not sewn.
+  double min_edge_cm = 0.5;
+  /// Two panels are alike when their perimeters and areas agree to this share.
+  double max_size_mismatch = 0.01;
+};
+
+/// Two alike panels (equal perimeter and area: a collar's two back halves, a bodice's two front
+/// halves) are sewn along the centre line between them, each along an edge the same length, and
+/// nothing else of theirs is sewn to the other. Where the two are not yet sewn to each other at
+/// all, their pair is sure (stage 1) and their map (`evidence`, read before the exclusive step:
+/// two collar backs' maps light both their 2 cm tips, and each front tip is taken by its collar
+/// front) lights a free edge (corner to corner) on each panel, the two are sewn there — the pair
+/// of such edges lit the most, as one seam from each point to its mirror point: start to end where
+/// the two loops run the same way round (areas of one sign), else start to start — unless the
+/// other direction agrees better with the junctions at its ends (junction_agreement), which says
+/// the pieces around were read the other way round, and nothing is sewn. `eligible[p]`: the panels this applies to
+/// (collars and bodices). `areas[p]`: each panel's area (cm², either sign). Returns the number of
+/// seams added (call classify_seams after).
+int sew_alike_centres(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                      const std::vector<double>& areas, const std::vector<std::vector<double>>& corners,
+                      const std::vector<PairEvidence>& evidence, const std::vector<bool>& eligible,
+                      const AlikeCentreOptions& options = {}, const DirectionOptions& directions = {});
 
 }  // namespace seamnet
