@@ -165,7 +165,8 @@ void register_eval(CLI::App& app) {
                "also print the point samples per pair of ground-truth panel labels (from the files' names), up to interchangeable panels");
   st->add_flag("--by-names", a->eval.by_names,
                "also print the point samples per pair of panel-name kinds (GarmentCode names without side and "
-               "front/back: sl_cuff_skirt, collar_back, torso), up to interchangeable panels; with --json, per garment too");
+               "front/back: sl_cuff_skirt, collar_back, torso), up to interchangeable panels; with --json, per garment too, "
+               "with the panel pairs each garment misses or sews falsely (garments_pairs)");
   st->add_flag("--oracle-labels", a->oracle_labels, "diagnostic: the ground-truth labels as stage 2's semantics");
   add_predictor_flags(*st, a->flags);
   st->add_option("--models", a->models, "folder with topology.pt and seam.pt (without --oracle; default: the shipped models, as for predict)");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -296,35 +297,312 @@ struct LitEdge {
   double lit_share = 0, mean = 0;
 };
 
+// Whether `reading` (a pair's map at panel b's samples) lights stretch iv: at least
+// min_lit_share of its samples at or above the threshold; `out` gets the share and their mean.
+bool lit_stretch(const BoundaryEvidence& reading, const Boundary& b, const BoundaryInterval& iv,
+                 const AlikeCentreOptions& o, LitEdge* out) {
+  int count = 0, lit = 0;
+  double sum = 0;
+  for (size_t i = 0; i < reading.position_cm.size(); ++i) {
+    if (b.forward_distance(iv.start_cm, reading.position_cm[i]) >= iv.length_cm) continue;
+    ++count;
+    if (reading.prob[i] >= o.threshold) ++lit, sum += reading.prob[i];
+  }
+  if (lit == 0 || lit < o.min_lit_share * count) return false;
+  *out = {iv, static_cast<double>(lit) / count, sum / lit};
+  return true;
+}
+
+// A panel's corner-to-corner edges (sorted corners; none with fewer than two).
+std::vector<BoundaryInterval> edges_of(const Boundary& b, std::vector<double> corners, double min_cm) {
+  std::vector<BoundaryInterval> out;
+  if (corners.size() < 2) return out;
+  std::sort(corners.begin(), corners.end());
+  for (size_t j = 0; j < corners.size(); ++j) {
+    const BoundaryInterval edge{corners[j], b.forward_distance(corners[j], corners[(j + 1) % corners.size()])};
+    if (edge.length_cm >= min_cm) out.push_back(edge);
+  }
+  return out;
+}
+
+// The one seam that sews any of `edge` on panel p, when it sews the edge alone (≥ 90 % of it, its
+// side at most tol_cm longer), joins p to another panel and is one linear piece; none otherwise.
+// Seam `skip` does not count.
+std::optional<size_t> only_seam_on(const std::vector<Seam>& seams, int p, const BoundaryInterval& edge, double loop,
+                                   double tol_cm, size_t skip = static_cast<size_t>(-1)) {
+  std::optional<size_t> only;
+  int count = 0;
+  for (size_t k = 0; k < seams.size(); ++k) {
+    if (k == skip) continue;
+    const Seam& s = seams[k];
+    for (const bool side_a : {true, false}) {
+      if ((side_a ? s.panel_a : s.panel_b) != p) continue;
+      const BoundaryInterval& iv = side_a ? s.a : s.b;
+      const double overlap = interval_overlap(iv, edge, loop);
+      if (overlap <= 1e-6) continue;
+      ++count;
+      if (s.panel_a != s.panel_b && s.knots.size() == 2 && overlap >= 0.9 * edge.length_cm &&
+          iv.length_cm <= edge.length_cm + tol_cm)
+        only = k;
+    }
+  }
+  return count == 1 ? only : std::nullopt;
+}
+
 // The free edges of panel `p` that `reading` (the pair's map at p's samples) lights.
 std::vector<LitEdge> lit_free_edges(const std::vector<Seam>& seams, int p, const Boundary& b,
                                     const std::vector<double>& corners, const BoundaryEvidence& reading,
                                     const AlikeCentreOptions& o) {
   std::vector<LitEdge> out;
-  if (corners.size() < 2) return out;
-  std::vector<double> c = corners;
-  std::sort(c.begin(), c.end());
   const double loop = b.length();
-  for (size_t j = 0; j < c.size(); ++j) {
-    const BoundaryInterval edge{c[j], b.forward_distance(c[j], c[(j + 1) % c.size()])};
-    if (edge.length_cm < o.min_edge_cm) continue;
+  for (const BoundaryInterval& edge : edges_of(b, corners, o.min_edge_cm)) {
     double sewn = 0;
     for (const Seam& s : seams) {
       if (s.panel_a == p) sewn += interval_overlap(s.a, edge, loop);
       if (s.panel_b == p) sewn += interval_overlap(s.b, edge, loop);
     }
     if (sewn > o.max_sewn_share * edge.length_cm) continue;
-    int count = 0, lit = 0;
-    double sum = 0;
-    for (size_t i = 0; i < reading.position_cm.size(); ++i) {
-      if (b.forward_distance(edge.start_cm, reading.position_cm[i]) >= edge.length_cm) continue;
-      ++count;
-      if (reading.prob[i] >= o.threshold) ++lit, sum += reading.prob[i];
-    }
-    if (lit == 0 || lit < o.min_lit_share * count) continue;
-    out.push_back({edge, static_cast<double>(lit) / count, sum / lit});
+    LitEdge lit;
+    if (lit_stretch(reading, b, edge, o, &lit)) out.push_back(lit);
   }
   return out;
+}
+
+// A seam that sews an edge of panel p, lit by p's pair map, to a third panel f that p is sewn to
+// by another seam too: a collar front sewn to both tips of its collar back.
+struct DoubledEdge {
+  LitEdge lit;
+  size_t seam = 0;
+  int partner = -1;
+};
+
+std::vector<DoubledEdge> lit_doubled_edges(const std::vector<Seam>& seams, int p, int twin, const Boundary& b,
+                                           const std::vector<double>& corners, const BoundaryEvidence& reading,
+                                           const AlikeCentreOptions& o) {
+  std::vector<DoubledEdge> out;
+  const double loop = b.length();
+  for (const BoundaryInterval& edge : edges_of(b, corners, o.min_edge_cm)) {
+    const std::optional<size_t> only = only_seam_on(seams, p, edge, loop, o.tip_tol_cm);
+    if (!only) continue;
+    const Seam& s = seams[*only];
+    const int f = s.panel_a == p ? s.panel_b : s.panel_a;
+    if (f == twin) continue;
+    int with_f = 0;
+    for (const Seam& t : seams) with_f += (t.panel_a == p && t.panel_b == f) || (t.panel_a == f && t.panel_b == p);
+    if (with_f < 2) continue;
+    LitEdge lit;
+    if (lit_stretch(reading, b, edge, o, &lit)) out.push_back({lit, *only, f});
+  }
+  return out;
+}
+
+// The seam k's side on `panel` ends within tol_cm of x: its position there (u 0 or 1 along the
+// side) and its partner's; false when no end of a side on `panel` is there.
+bool end_at(const Seam& s, int panel, double x, const Boundary& b, double tol_cm, double* u) {
+  if (s.panel_a != panel) return false;
+  if (b.loop_distance(s.a.start_cm, x) <= tol_cm) return *u = 0, true;
+  if (b.loop_distance(s.a.start_cm + s.a.length_cm, x) <= tol_cm) return *u = 1, true;
+  return false;
+}
+
+// How well edge `edge` of panel x suits a seam to panel f, read two junctions away: at each end
+// of the edge, the seam n of x's that ends there leads to panel y at a point; a seam of y's that
+// ends at that point leads to panel z, which must be f or sewn to f (+1; −1 when not). A collar
+// back's front tip meets its neckline at the shoulder, where the back torso's neckline meets the
+// front torso that the collar front is sewn to; its centre tip meets it at the centre back.
+int two_junction_support(const std::vector<Seam>& seams, const std::vector<Boundary>& boundaries, int x,
+                         const BoundaryInterval& edge, int f, const std::vector<size_t>& skip, double tol_cm) {
+  const Boundary& bx = boundaries[static_cast<size_t>(x)];
+  auto skipped = [&](size_t k) { return std::find(skip.begin(), skip.end(), k) != skip.end(); };
+  auto sewn_to_f = [&](int z) {
+    if (z == f) return true;
+    return std::any_of(seams.begin(), seams.end(), [&](const Seam& s) {
+      return (s.panel_a == z && s.panel_b == f) || (s.panel_a == f && s.panel_b == z);
+    });
+  };
+  int support = 0;
+  for (const double end : {edge.start_cm, edge.start_cm + edge.length_cm}) {
+    for (size_t k = 0; k < seams.size(); ++k) {
+      if (skipped(k) || seams[k].panel_a == seams[k].panel_b) continue;
+      for (const Seam& n : {seams[k], flip_sides(seams[k])}) {
+        double u = 0;
+        if (!end_at(n, x, end, bx, tol_cm, &u)) continue;
+        const int y = n.panel_b;
+        if (y == f) continue;
+        const Boundary& by = boundaries[static_cast<size_t>(y)];
+        const double p = n.partner_position(u, by);
+        for (size_t j = 0; j < seams.size(); ++j) {
+          if (j == k || seams[j].panel_a == seams[j].panel_b) continue;
+          for (const Seam& m : {seams[j], flip_sides(seams[j])}) {
+            double w = 0;
+            if (m.panel_b == x || !end_at(m, y, p, by, tol_cm, &w)) continue;
+            support += sewn_to_f(m.panel_b) ? 1 : -1;
+          }
+        }
+      }
+    }
+  }
+  return support;
+}
+
+// Seam `centre` (appended, between two alike panels, its ends disagreeing with the junctions):
+// the two panels were read alike where they are each other's mirror images — a symmetric collar
+// back's front tip sewn at its centre end. On the panel whose tip seam suits the other end better
+// (two_junction_support), that seam moves to the centre's edge there (its direction turned: the
+// piece's own mirror runs the other way) and the centre takes the edge it leaves. False (nothing
+// changed) when neither panel has such a seam or neither move helps.
+bool move_tip_for_centre(std::vector<Seam>& seams, size_t centre, const std::vector<Boundary>& boundaries,
+                         const std::vector<std::vector<double>>& corners, const AlikeCentreOptions& o,
+                         const DirectionOptions& directions) {
+  struct Option {
+    size_t tip = 0;
+    bool on_a = true;
+    BoundaryInterval edge;
+    int gain = 0;
+  };
+  std::optional<Option> best;
+  const Seam c = seams[centre];
+  for (const bool on_a : {true, false}) {
+    const int x = on_a ? c.panel_a : c.panel_b;
+    const BoundaryInterval& free_edge = on_a ? c.a : c.b;
+    const Boundary& bx = boundaries[static_cast<size_t>(x)];
+    for (const BoundaryInterval& edge : edges_of(bx, corners[static_cast<size_t>(x)], 0)) {
+      if (std::abs(edge.length_cm - free_edge.length_cm) > o.max_length_mismatch * free_edge.length_cm) continue;
+      if (bx.loop_distance(edge.start_cm, free_edge.start_cm) < 1e-6) continue;
+      // The one seam that sews this edge, to a third panel, on the edge alone.
+      const std::optional<size_t> tip = only_seam_on(seams, x, edge, bx.length(), o.tip_tol_cm, centre);
+      if (!tip) continue;
+      const Seam& t = seams[*tip];
+      const int f = t.panel_a == x ? t.panel_b : t.panel_a;
+      if (f == c.panel_a || f == c.panel_b) continue;
+      const std::vector<size_t> skip{centre, *tip};
+      const int here = two_junction_support(seams, boundaries, x, edge, f, skip, directions.junction_tol_cm);
+      const int there = two_junction_support(seams, boundaries, x, free_edge, f, skip, directions.junction_tol_cm);
+      if (there - here > 0 && (!best || there - here > best->gain)) best = Option{*tip, on_a, edge, there - here};
+    }
+  }
+  if (!best) return false;
+  Seam& t = seams[best->tip];
+  const int x = best->on_a ? c.panel_a : c.panel_b;
+  BoundaryInterval& moved = t.panel_a == x ? t.a : t.b;
+  moved = best->on_a ? c.a : c.b;
+  t.reversed = !t.reversed;
+  Seam& s = seams[centre];
+  (best->on_a ? s.a : s.b) = best->edge;
+  return true;
+}
+
+// Centre seam between alike panels a and b on the given stretches, point to mirror point.
+Seam centre_seam(int a, const BoundaryInterval& ia, int b, const BoundaryInterval& ib, const std::vector<double>& areas,
+                 double confidence) {
+  static const Seam linear;  // one linear piece (a copy: GCC 12 misreads the knots' list built inline)
+  Seam s = linear;
+  s.panel_a = a;
+  s.panel_b = b;
+  s.a = ia;
+  s.b = ib;
+  s.confidence = confidence;
+  s.reversed = (areas[static_cast<size_t>(a)] > 0) == (areas[static_cast<size_t>(b)] > 0);
+  return s;
+}
+
+bool agrees_with_junctions(const std::vector<Seam>& seams, size_t k, const std::vector<Boundary>& boundaries,
+                           const DirectionOptions& directions) {
+  return junction_agreement(seams, k, seams[k].reversed, boundaries, directions) >=
+         junction_agreement(seams, k, !seams[k].reversed, boundaries, directions);
+}
+
+// Alike panels a and b (pair evidence e) each sewn twice to a third panel, on two lit edges (f
+// to a, g to b): a collar's ring front–back–back–front read as two tubes, each front sewn to both
+// tips of its back. Where f and g are alike too, their pair is sure and their map lights a side of
+// those seams on each, the four seams are sewn again as a ring: one edge of a's to one of b's and
+// one of f's to one of g's (centres, point to mirror point, agreeing with the junctions), and the
+// other edges of a and f (b and g) to each other, each the way its junctions agree better — the
+// choice whose junctions, and the torsos two junctions away (two_junction_support), agree most.
+// Returns whether it did.
+bool exchange_doubled(std::vector<Seam>& seams, const PairEvidence& e, const std::vector<PairEvidence>& evidence,
+                      const std::vector<Boundary>& boundaries, const std::vector<double>& areas,
+                      const std::vector<std::vector<double>>& corners, const std::vector<bool>& eligible,
+                      const std::function<bool(int, int)>& alike_panels, const AlikeCentreOptions& o,
+                      const DirectionOptions& directions) {
+  const int a = e.panel_a, b = e.panel_b;
+  const std::vector<DoubledEdge> da =
+      lit_doubled_edges(seams, a, b, boundaries[static_cast<size_t>(a)], corners[static_cast<size_t>(a)], e.a, o);
+  const std::vector<DoubledEdge> db =
+      lit_doubled_edges(seams, b, a, boundaries[static_cast<size_t>(b)], corners[static_cast<size_t>(b)], e.b, o);
+  if (da.size() != 2 || db.size() != 2 || da[0].partner != da[1].partner || db[0].partner != db[1].partner ||
+      da[0].seam == da[1].seam || db[0].seam == db[1].seam)
+    return false;
+  const int f = da[0].partner, g = db[0].partner;
+  if (f == g || !eligible[static_cast<size_t>(f)] || !eligible[static_cast<size_t>(g)] || !alike_panels(f, g))
+    return false;
+  const auto fg = std::find_if(evidence.begin(), evidence.end(), [&](const PairEvidence& v) {
+    return (v.panel_a == f && v.panel_b == g) || (v.panel_a == g && v.panel_b == f);
+  });
+  if (fg == evidence.end() || fg->pair_probability < o.min_pair_probability) return false;
+  if (std::any_of(seams.begin(), seams.end(), [&](const Seam& s) {
+        return (s.panel_a == f && s.panel_b == g) || (s.panel_a == g && s.panel_b == f);
+      }))
+    return false;
+  auto same_length = [&](double x, double y) { return std::abs(x - y) <= o.max_length_mismatch * std::max(x, y); };
+  auto side_on = [&](const Seam& s, int p) { return s.panel_a == p ? s.a : s.b; };
+  const BoundaryInterval ua[2] = {da[0].lit.edge, da[1].lit.edge}, ub[2] = {db[0].lit.edge, db[1].lit.edge};
+  const BoundaryInterval tf[2] = {side_on(seams[da[0].seam], f), side_on(seams[da[1].seam], f)};
+  const BoundaryInterval tg[2] = {side_on(seams[db[0].seam], g), side_on(seams[db[1].seam], g)};
+  const BoundaryEvidence& rf = fg->panel_a == f ? fg->a : fg->b;
+  const BoundaryEvidence& rg = fg->panel_a == f ? fg->b : fg->a;
+  const size_t drop[4] = {da[0].seam, da[1].seam, db[0].seam, db[1].seam};
+  std::vector<Seam> kept;
+  for (size_t k = 0; k < seams.size(); ++k)
+    if (std::find(std::begin(drop), std::end(drop), k) == std::end(drop)) kept.push_back(seams[k]);
+  std::optional<std::pair<int, std::vector<Seam>>> best;
+  int best_count = 0;
+  for (int j = 0; j < 2; ++j)
+    for (int l = 0; l < 2; ++l)
+      for (int i = 0; i < 2; ++i)
+        for (int k = 0; k < 2; ++k) {
+          LitEdge lf, lg;
+          if (!same_length(ua[j].length_cm, ub[l].length_cm) || !same_length(tf[i].length_cm, tg[k].length_cm) ||
+              !same_length(tf[1 - i].length_cm, ua[1 - j].length_cm) ||
+              !same_length(tg[1 - k].length_cm, ub[1 - l].length_cm) ||
+              !lit_stretch(rf, boundaries[static_cast<size_t>(f)], tf[i], o, &lf) ||
+              !lit_stretch(rg, boundaries[static_cast<size_t>(g)], tg[k], o, &lg))
+            continue;
+          std::vector<Seam> next = kept;
+          next.push_back(centre_seam(a, ua[j], b, ub[l], areas, e.pair_probability * 0.5 * (da[j].lit.mean + db[l].lit.mean)));
+          next.push_back(centre_seam(f, tf[i], g, tg[k], areas, fg->pair_probability * 0.5 * (lf.mean + lg.mean)));
+          Seam rest_a = seams[da[1 - j].seam], rest_b = seams[db[1 - l].seam];
+          rest_a.panel_a = f, rest_a.a = tf[1 - i], rest_a.panel_b = a, rest_a.b = ua[1 - j];
+          rest_b.panel_a = g, rest_b.a = tg[1 - k], rest_b.panel_b = b, rest_b.b = ub[1 - l];
+          rest_a.knots = rest_b.knots = {{0.0, 0.0}, {1.0, 1.0}};
+          next.push_back(rest_a);
+          next.push_back(rest_b);
+          const size_t n = next.size();
+          if (!agrees_with_junctions(next, n - 4, boundaries, directions) ||
+              !agrees_with_junctions(next, n - 3, boundaries, directions))
+            continue;
+          int total = 0;
+          for (size_t r = n - 2; r < n; ++r) {
+            const int one_way = junction_agreement(next, r, true, boundaries, directions);
+            const int other = junction_agreement(next, r, false, boundaries, directions);
+            next[r].reversed = one_way >= other;
+            total += std::max(one_way, other);
+          }
+          for (size_t r = n - 4; r < n; ++r) total += junction_agreement(next, r, next[r].reversed, boundaries, directions);
+          total += two_junction_support(next, boundaries, a, ua[1 - j], f, {n - 2}, directions.junction_tol_cm) +
+                   two_junction_support(next, boundaries, f, tf[1 - i], a, {n - 2}, directions.junction_tol_cm) +
+                   two_junction_support(next, boundaries, b, ub[1 - l], g, {n - 1}, directions.junction_tol_cm) +
+                   two_junction_support(next, boundaries, g, tg[1 - k], b, {n - 1}, directions.junction_tol_cm);
+          if (!best || total > best->first) {
+            best = std::make_pair(total, std::move(next));
+            best_count = 1;
+          } else if (total == best->first) {
+            ++best_count;
+          }
+        }
+  if (!best || best_count > 1 || best->first <= 0) return false;
+  seams = std::move(best->second);
+  return true;
 }
 
 }  // namespace
@@ -340,6 +618,10 @@ int sew_alike_centres(std::vector<Seam>& seams, const std::vector<Boundary>& bou
   auto alike = [&](double x, double y) {
     return std::abs(std::abs(x) - std::abs(y)) <= o.max_size_mismatch * std::max(std::abs(x), std::abs(y));
   };
+  const std::function<bool(int, int)> alike_panels = [&](int x, int y) {
+    return alike(boundaries[static_cast<size_t>(x)].length(), boundaries[static_cast<size_t>(y)].length()) &&
+           alike(areas[static_cast<size_t>(x)], areas[static_cast<size_t>(y)]);
+  };
   int added = 0;
   for (const PairEvidence& e : evidence) {
     const int a = e.panel_a, b = e.panel_b;
@@ -348,8 +630,7 @@ int sew_alike_centres(std::vector<Seam>& seams, const std::vector<Boundary>& bou
     if (e.pair_probability < o.min_pair_probability) continue;
     const Boundary& ba = boundaries[static_cast<size_t>(a)];
     const Boundary& bb = boundaries[static_cast<size_t>(b)];
-    if (!alike(ba.length(), bb.length()) || !alike(areas[static_cast<size_t>(a)], areas[static_cast<size_t>(b)]))
-      continue;
+    if (!alike_panels(a, b)) continue;
     const bool sewn = std::any_of(seams.begin(), seams.end(), [&](const Seam& s) {
       return (s.panel_a == a && s.panel_b == b) || (s.panel_a == b && s.panel_b == a);
     });
@@ -366,22 +647,25 @@ int sew_alike_centres(std::vector<Seam>& seams, const std::vector<Boundary>& bou
         const double score = std::min(x.lit_share, y.lit_share) + 1e-3 * (x.mean + y.mean);
         if (score > best) best = score, best_a = &x, best_b = &y;
       }
-    if (!best_a) continue;
-    Seam s;
-    s.panel_a = a;
-    s.panel_b = b;
-    s.a = best_a->edge;
-    s.b = best_b->edge;
-    s.confidence = e.pair_probability * 0.5 * (best_a->mean + best_b->mean);
+    if (!best_a) {
+      if (o.exchange_doubled &&
+          exchange_doubled(seams, e, evidence, boundaries, areas, corners, eligible, alike_panels, o, directions))
+        added += 2;
+      continue;
+    }
     // Point to mirror point: two loops drawn the same way round (a mirror image's vertices in
     // reverse order) run opposite ways along the centre line, start to end; a start-to-start
     // reading of the junctions says the pieces around it were read the other way round (a
     // symmetric collar back's two tips, which no outline tells apart).
-    s.reversed = (areas[static_cast<size_t>(a)] > 0) == (areas[static_cast<size_t>(b)] > 0);
-    seams.push_back(s);
+    seams.push_back(centre_seam(a, best_a->edge, b, best_b->edge, areas,
+                                e.pair_probability * 0.5 * (best_a->mean + best_b->mean)));
     const size_t k = seams.size() - 1;
-    if (junction_agreement(seams, k, s.reversed, boundaries, directions) <
-        junction_agreement(seams, k, !s.reversed, boundaries, directions)) {
+    auto agrees = [&] { return agrees_with_junctions(seams, k, boundaries, directions); };
+    if (agrees()) {
+      ++added;
+      continue;
+    }
+    if (!o.move_tips || !move_tip_for_centre(seams, k, boundaries, corners, o, directions) || !agrees()) {
       seams.pop_back();
       continue;
     }

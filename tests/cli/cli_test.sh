@@ -197,6 +197,7 @@ if has_command train; then
   check eval-by-names 0 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/m.json" --by-names --json "$TMP/bn.json"
   expect_output eval-by-names "by panel-name kinds"
   grep -q '"garments_by_names"' "$TMP/bn.json" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL eval-by-names: no garments_by_names in the JSON"; }
+  grep -q '"garments_pairs"' "$TMP/bn.json" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL eval-by-names: no garments_pairs in the JSON"; }
   grep "point correspondence" "$TMP/out" | cmp -s - "$TMP/plain.txt" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL eval-oracle-merged: scores differ from the file's own edges'"; }
   check eval-json 0 "$BIN" eval stitches --data "$DATA/gc" --oracle --matcher "$TMP/m.json" --json "$TMP/ev.json"

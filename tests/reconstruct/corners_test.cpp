@@ -321,6 +321,123 @@ TEST(SewAlikeCentres, LeavesUnsurePairsUnlikePanelsSewnEdgesAndJunctionsThatDisa
   EXPECT_THROW(sew_alike_centres(seams, f.boundaries, {1.0}, f.corners, f.evidence, f.eligible), std::exception);
 }
 
+// A collar of two symmetric back halves (isosceles trapezoids, counter-clockwise: neck [0, 20],
+// tips [20, 25.385] and [41.385, 46.770], top between), two fronts (panels 2, 3: 30 × 5.385, neck
+// [0, 30], back tip [30, 35.385], centre front tip [65.385, 70.770]) and four torsos 40 × 50 (back
+// 4, 5; front 6, 7: top [90, 130]), sewn at the centre back, the shoulders and the necklines. Back
+// half 0's neck end at 20 meets back torso 4 at 100, where 4's shoulder meets front torso 6, which
+// front 2 is sewn to: its front tip is [20, …]. Back half 1, its mirror image, has its front tip
+// at [41.385, …]: its neck end at 0 meets back torso 5 at 120, at the right shoulder.
+struct CollarRing {
+  const double tip = std::sqrt(29.0);
+  Pattern pattern;
+  std::vector<Boundary> boundaries;
+  std::vector<double> areas;
+  std::vector<std::vector<double>> corners;
+  const std::vector<bool> eligible = std::vector<bool>(8, true);
+  std::vector<Seam> seams{
+      make_seam(4, 120, 10, 5, 90, 10),  // 0: the back torsos' centre back
+      make_seam(4, 90, 10, 6, 90, 10),   // 1: left shoulder
+      make_seam(5, 120, 10, 7, 90, 10),  // 2: right shoulder
+      make_seam(0, 0, 20, 4, 100, 20),   // 3: back half 0's neck
+      make_seam(1, 0, 20, 5, 100, 20),   // 4: back half 1's neck
+      make_seam(2, 0, 30, 6, 100, 30),   // 5: front 2 on front torso 6
+      make_seam(3, 0, 30, 7, 100, 30),   // 6: front 3 on front torso 7
+  };
+  CollarRing() {
+    pattern.panels = {testing_patterns::polygon("back_l", {{0, 0}, {20, 0}, {18, 5}, {2, 5}}),
+                      testing_patterns::polygon("back_r", {{40, 0}, {60, 0}, {58, 5}, {42, 5}}),
+                      rect("front_l", 0, 10, 30, tip), rect("front_r", 40, 10, 30, tip),
+                      rect("btorso_l", 0, 20, 40, 50), rect("btorso_r", 50, 20, 40, 50),
+                      rect("ftorso_l", 100, 20, 40, 50), rect("ftorso_r", 150, 20, 40, 50)};
+    boundaries = make_boundaries(pattern);
+    for (const Panel& p : pattern.panels) areas.push_back(p.signed_area());
+    const std::vector<double> collar{0, 20, 20 + tip, 36 + tip}, band{0, 30, 30 + tip, 60 + tip},
+        torso{0, 40, 90, 130};
+    corners = {collar, collar, band, band, torso, torso, torso, torso};
+  }
+  // The map of pair (a, b) lighting, on both panels, [from, to] and the last to − from of the loop.
+  static PairEvidence both_tips(int a, int b, double from, double to, double loop) {
+    PairEvidence e;
+    e.panel_a = a;
+    e.panel_b = b;
+    e.pair_probability = 0.99;
+    for (BoundaryEvidence* r : {&e.a, &e.b})
+      for (double x = 0.25; x < loop; x += 0.5) {
+        r->position_cm.push_back(x);
+        r->prob.push_back((x > from && x < to) || x > loop - (to - from) ? 0.8f : 0.05f);
+      }
+    return e;
+  }
+  PairEvidence backs() const { return both_tips(0, 1, 20, 20 + tip, 36 + 2 * tip); }
+  PairEvidence fronts() const { return both_tips(2, 3, 30, 30 + tip, 60 + 2 * tip); }
+};
+
+// Back half 1 read alike instead of as a mirror image: front 3 sewn to its tip at the neck end that
+// meets back torso 5 at its centre back seam.
+TEST(SewAlikeCentres, MovesATipReadAtTheCentreEnd) {
+  CollarRing f;
+  std::vector<Seam> seams = f.seams;
+  seams.push_back(make_seam(0, 20, f.tip, 2, 30, f.tip));  // 7: back half 0's front tip, right
+  seams.push_back(make_seam(1, 20, f.tip, 3, 30, f.tip));  // 8: back half 1's tip at its centre end, wrong
+  AlikeCentreOptions fixed;
+  fixed.move_tips = false;
+  std::vector<Seam> unmoved = seams;
+  EXPECT_EQ(sew_alike_centres(unmoved, f.boundaries, f.areas, f.corners, {f.backs()}, f.eligible, fixed),
+            0);  // the junctions disagree
+  EXPECT_EQ(sew_alike_centres(seams, f.boundaries, f.areas, f.corners, {f.backs()}, f.eligible), 1);
+  ASSERT_EQ(seams.size(), 10u);
+  EXPECT_NEAR(seams[8].a.start_cm, 36 + f.tip, 1e-9);  // front 3 moved to the other tip …
+  EXPECT_FALSE(seams[8].reversed);                     // … and turned
+  EXPECT_NEAR(seams[7].a.start_cm, 20.0, 1e-9);        // back half 0 left as it was
+  const Seam& centre = seams[9];
+  EXPECT_EQ(centre.panel_a, 0);
+  EXPECT_EQ(centre.panel_b, 1);
+  EXPECT_NEAR(centre.a.start_cm, 36 + f.tip, 1e-9);
+  EXPECT_NEAR(centre.b.start_cm, 20.0, 1e-9);
+  EXPECT_TRUE(centre.reversed);
+}
+
+// The collar read as two tubes: each front sewn to both tips of its back half (its centre front
+// tip to the back's centre tip). The backs' map and the fronts' map each light both tips of both.
+TEST(SewAlikeCentres, SewsATubeReadCollarAsARing) {
+  CollarRing f;
+  const double tip = f.tip;
+  std::vector<Seam> seams = f.seams;
+  seams.push_back(make_seam(2, 30, tip, 0, 20, tip));              // front 2's back tip to back 0's front tip
+  seams.push_back(make_seam(2, 60 + tip, tip, 0, 36 + tip, tip));  // front 2's centre tip to back 0's centre tip
+  seams.push_back(make_seam(3, 30, tip, 1, 36 + tip, tip));        // front 3's back tip to back 1's front tip
+  seams.push_back(make_seam(3, 60 + tip, tip, 1, 20, tip));        // front 3's centre tip to back 1's centre tip
+  const std::vector<PairEvidence> evidence{f.backs(), f.fronts()};
+  AlikeCentreOptions tubes;
+  tubes.exchange_doubled = false;
+  std::vector<Seam> left = seams;
+  EXPECT_EQ(sew_alike_centres(left, f.boundaries, f.areas, f.corners, evidence, f.eligible, tubes), 0);
+  EXPECT_EQ(sew_alike_centres(seams, f.boundaries, f.areas, f.corners, evidence, f.eligible), 2);
+  ASSERT_EQ(seams.size(), 11u);
+  auto find = [&](int a, int b) -> const Seam* {
+    for (const Seam& s : seams)
+      if (s.panel_a == a && s.panel_b == b) return &s;
+    return nullptr;
+  };
+  const Seam* back = find(0, 1);  // the centre back …
+  ASSERT_NE(back, nullptr);
+  EXPECT_NEAR(back->a.start_cm, 36 + tip, 1e-9);
+  EXPECT_NEAR(back->b.start_cm, 20.0, 1e-9);
+  EXPECT_TRUE(back->reversed);
+  const Seam* front = find(2, 3);  // … the centre front …
+  ASSERT_NE(front, nullptr);
+  EXPECT_NEAR(front->a.start_cm, 60 + tip, 1e-9);
+  EXPECT_NEAR(front->b.start_cm, 60 + tip, 1e-9);
+  const Seam* left_tip = find(2, 0);  // … and each front on its back's front tip
+  const Seam* right_tip = find(3, 1);
+  ASSERT_NE(left_tip, nullptr);
+  ASSERT_NE(right_tip, nullptr);
+  EXPECT_NEAR(left_tip->a.start_cm, 30.0, 1e-9);
+  EXPECT_NEAR(left_tip->b.start_cm, 20.0, 1e-9);
+  EXPECT_NEAR(right_tip->a.start_cm, 30.0, 1e-9);
+  EXPECT_NEAR(right_tip->b.start_cm, 36 + tip, 1e-9);
+}
+
 }  // namespace
 }  // namespace seamnet
-

@@ -97,20 +97,36 @@ struct AlikeCentreOptions {
   double min_edge_cm = 0.5;
   /// Two panels are alike when their perimeters and areas agree to this share.
   double max_size_mismatch = 0.01;
+  /// Where the junctions disagree, a tip seam moved to the centre's edge (see sew_alike_centres);
+  /// the tip seam's side may run this far (cm) beyond its edge.
+  bool move_tips = true;
+  double tip_tol_cm = 0.5;
+  /// Where each of the two has its lit edges sewn to a third panel that sews it twice, those
+  /// seams exchanged for centre seams (see sew_alike_centres).
+  bool exchange_doubled = true;
 };
 
 /// Two alike panels (equal perimeter and area: a collar's two back halves, a bodice's two front
 /// halves) are sewn along the centre line between them, each along an edge the same length, and
-/// nothing else of theirs is sewn to the other. Where the two are not yet sewn to each other at
-/// all, their pair is sure (stage 1) and their map (`evidence`, read before the exclusive step:
-/// two collar backs' maps light both their 2 cm tips, and each front tip is taken by its collar
-/// front) lights a free edge (corner to corner) on each panel, the two are sewn there — the pair
-/// of such edges lit the most, as one seam from each point to its mirror point: start to end where
-/// the two loops run the same way round (areas of one sign), else start to start — unless the
-/// other direction agrees better with the junctions at its ends (junction_agreement), which says
-/// the pieces around were read the other way round, and nothing is sewn. `eligible[p]`: the panels this applies to
-/// (collars and bodices). `areas[p]`: each panel's area (cm², either sign). Returns the number of
-/// seams added (call classify_seams after).
+/// nothing else of theirs is sewn to the other. For two eligible alike panels not yet sewn to each
+/// other whose pair is sure (stage 1) and whose map (`evidence`, read before the exclusive step:
+/// two collar backs' maps light both their tips, and each front tip is taken by its collar front)
+/// lights an edge (corner to corner) on each:
+/// - where a lit edge of each is free, the two are sewn there (the pair of such edges lit the
+///   most), from each point to its mirror point: start to end where the two loops run the same way
+///   round (areas of one sign), else start to start;
+/// - where that direction agrees worse with the junctions at its ends than the other
+///   (junction_agreement), the pieces around were read alike where they are each other's mirror
+///   images (a symmetric collar back's front tip sewn at its centre end, which no outline tells
+///   apart): with `move_tips`, on the panel whose tip seam suits the free edge better by the
+///   torsos two junctions away, that seam moves there and the centre takes its edge; else nothing
+///   is sewn;
+/// - where neither has a free lit edge but each is sewn twice, on two lit edges, to a third panel
+///   (a collar's ring front–back–back–front read as two tubes), those four seams are sewn again as
+///   the ring (`exchange_doubled`) when the third panels are alike and eligible, their own pair is
+///   sure and lights a side of those seams on each, and the junctions agree with both centres.
+/// `eligible[p]`: the panels this applies to (collars and bodices). `areas[p]`: each panel's area
+/// (cm², either sign). Returns the number of seams added (call classify_seams after).
 int sew_alike_centres(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                       const std::vector<double>& areas, const std::vector<std::vector<double>>& corners,
                       const std::vector<PairEvidence>& evidence, const std::vector<bool>& eligible,
