@@ -388,7 +388,7 @@ std::vector<DoubledEdge> lit_doubled_edges(const std::vector<Seam>& seams, int p
     const int f = s.panel_a == p ? s.panel_b : s.panel_a;
     if (f == twin) continue;
     int with_f = 0;
-    for (const Seam& t : seams) with_f += (t.panel_a == p && t.panel_b == f) || (t.panel_a == f && t.panel_b == p);
+    for (const Seam& t : seams) with_f += joins(t, p, f);
     if (with_f < 2) continue;
     LitEdge lit;
     if (lit_stretch(reading, b, edge, o, &lit)) out.push_back({lit, *only, f});
@@ -416,9 +416,7 @@ int two_junction_support(const std::vector<Seam>& seams, const std::vector<Bound
   auto skipped = [&](size_t k) { return std::find(skip.begin(), skip.end(), k) != skip.end(); };
   auto sewn_to_f = [&](int z) {
     if (z == f) return true;
-    return std::any_of(seams.begin(), seams.end(), [&](const Seam& s) {
-      return (s.panel_a == z && s.panel_b == f) || (s.panel_a == f && s.panel_b == z);
-    });
+    return std::any_of(seams.begin(), seams.end(), [&](const Seam& s) { return joins(s, z, f); });
   };
   int support = 0;
   for (const double end : {edge.start_cm, edge.start_cm + edge.length_cm}) {
@@ -540,10 +538,7 @@ bool exchange_doubled(std::vector<Seam>& seams, const PairEvidence& e, const std
     return (v.panel_a == f && v.panel_b == g) || (v.panel_a == g && v.panel_b == f);
   });
   if (fg == evidence.end() || fg->pair_probability < o.min_pair_probability) return false;
-  if (std::any_of(seams.begin(), seams.end(), [&](const Seam& s) {
-        return (s.panel_a == f && s.panel_b == g) || (s.panel_a == g && s.panel_b == f);
-      }))
-    return false;
+  if (std::any_of(seams.begin(), seams.end(), [&](const Seam& s) { return joins(s, f, g); })) return false;
   auto same_length = [&](double x, double y) { return std::abs(x - y) <= o.max_length_mismatch * std::max(x, y); };
   auto side_on = [&](const Seam& s, int p) { return s.panel_a == p ? s.a : s.b; };
   const BoundaryInterval ua[2] = {da[0].lit.edge, da[1].lit.edge}, ub[2] = {db[0].lit.edge, db[1].lit.edge};
@@ -631,10 +626,7 @@ int sew_alike_centres(std::vector<Seam>& seams, const std::vector<Boundary>& bou
     const Boundary& ba = boundaries[static_cast<size_t>(a)];
     const Boundary& bb = boundaries[static_cast<size_t>(b)];
     if (!alike_panels(a, b)) continue;
-    const bool sewn = std::any_of(seams.begin(), seams.end(), [&](const Seam& s) {
-      return (s.panel_a == a && s.panel_b == b) || (s.panel_a == b && s.panel_b == a);
-    });
-    if (sewn) continue;
+    if (std::any_of(seams.begin(), seams.end(), [&](const Seam& s) { return joins(s, a, b); })) continue;
     const std::vector<LitEdge> ea = lit_free_edges(seams, a, ba, corners[static_cast<size_t>(a)], e.a, o);
     const std::vector<LitEdge> eb = lit_free_edges(seams, b, bb, corners[static_cast<size_t>(b)], e.b, o);
     const LitEdge* best_a = nullptr;

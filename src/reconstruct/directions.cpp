@@ -28,9 +28,7 @@ std::set<int> neighbours(const std::vector<Seam>& seams, size_t skip, int panel,
 
 // Number of seams between panels c and d (either way round).
 long seams_between(const std::vector<Seam>& seams, int c, int d) {
-  return std::count_if(seams.begin(), seams.end(), [&](const Seam& s) {
-    return (s.panel_a == c && s.panel_b == d) || (s.panel_a == d && s.panel_b == c);
-  });
+  return std::count_if(seams.begin(), seams.end(), [&](const Seam& s) { return joins(s, c, d); });
 }
 
 }  // namespace

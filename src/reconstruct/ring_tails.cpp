@@ -52,7 +52,7 @@ double touching_seam(const std::vector<Seam>& seams, int p, int q, double x, dou
                      const std::vector<Boundary>& bs, double tol) {
   double best = -1;
   for (const Seam& s : seams) {
-    if (!((s.panel_a == p && s.panel_b == q) || (s.panel_a == q && s.panel_b == p))) continue;
+    if (!joins(s, p, q)) continue;
     for (int u = 0; u < 2; ++u)
       if (bs[p].loop_distance(end_position(s, side_of(s, p), u, bs), x) <= tol &&
           bs[q].loop_distance(end_position(s, side_of(s, q), u, bs), y) <= tol)
@@ -188,7 +188,7 @@ int close_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& bound
         int between = 0;  // a tube: h and x sewn to each other more than once
         for (size_t m = 0; m < original; ++m) {
           const Seam& t = seams[m];
-          if (!gone[m] && ((t.panel_a == h && t.panel_b == x) || (t.panel_a == x && t.panel_b == h))) ++between;
+          if (!gone[m] && joins(t, h, x)) ++between;
         }
         if (between < 2) return false;
         which->push_back(k);

@@ -82,6 +82,11 @@ bool seam_partner(const Seam& seam, int panel, double position_cm, const std::ve
 /// Length of the overlap of two intervals on a loop of length L (cm).
 double interval_overlap(const BoundaryInterval& x, const BoundaryInterval& y, double loop_length);
 
+/// Whether seam s joins panels p and q (either way round).
+inline bool joins(const Seam& s, int p, int q) {
+  return (s.panel_a == p && s.panel_b == q) || (s.panel_a == q && s.panel_b == p);
+}
+
 /// How much of interval x on `panel` (loop length L) the seams' sides cover, summed (cm).
 double sewn_length(const std::vector<Seam>& seams, int panel, const BoundaryInterval& x, double loop_length);
 
