@@ -380,7 +380,21 @@ StitchCounts evaluate_stitches_interchangeable(const std::vector<Boundary>& boun
   if (any) {
     // Other starting points (swaps alone get stuck: turning a ring of twelve gores takes many
     // swaps, none of which helps on its own); the best start is climbed from.
-    for (const std::vector<int>& start : renaming_starts(boundaries, group, truth, predicted)) {
+    std::vector<std::vector<int>> starts = renaming_starts(boundaries, group, truth, predicted);
+    // Chained votes: a group's votes are cast through the panels it is sewn to, which may be
+    // renamed themselves (cuffs on congruent sleeves, cuff skirts on congruent cuffs). Vote again
+    // on the renamed prediction and compose, until the renaming stops changing.
+    std::vector<int> chained = starts.front();
+    for (int round = 0; round < 4; ++round) {
+      const std::vector<int> again =
+          renaming_starts(boundaries, group, truth, permute_seams(predicted, chained, canonical)).front();
+      std::vector<int> composed(n);
+      for (size_t i = 0; i < n; ++i) composed[i] = again[static_cast<size_t>(chained[i])];
+      if (composed == chained) break;
+      chained = std::move(composed);
+      starts.push_back(chained);
+    }
+    for (const std::vector<int>& start : starts) {
       const StitchCounts c = evaluate_stitches(boundaries, truth, permute_seams(predicted, start, canonical), options);
       if (right(c) > right(best)) {
         best = c;

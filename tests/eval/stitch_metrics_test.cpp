@@ -264,6 +264,57 @@ TEST(StitchMetrics, RenamingStartsVoteByOutsidePanels) {
   EXPECT_EQ(renaming_starts(r.bs, group, r.gt, broken).size(), 1u);
 }
 
+TEST(StitchMetrics, ChainsOfCongruentGroupsAreRenamedThroughEachOther) {
+  // Like cuffs on a sleeve and cuff skirts on the cuffs: a band A (80 × 10) carries two tubes of
+  // squares (B0 B1, B2 B3; 10 × 10, each sewn along its bottom to A's top, [90, 100), [110, 120),
+  // …), and under each square hangs a tube of 8 × 6 strips (C0 C1 under B0 B1, C2 C3 under B2 B3,
+  // sewn 8 cm). The prediction is the truth with both tubes of B and of C swapped. Votes through A
+  // rename B; votes through the unrenamed B leave C as it is, and then no single swap of two
+  // strips helps (it breaks a strip tube for each B–C seam it mends): the chained votes find it.
+  Pattern p;
+  p.panels = {rect("A", 0, 0, 80, 10)};
+  for (int i = 0; i < 4; ++i) p.panels.push_back(rect("B" + std::to_string(i), 0, 20, 10, 10));
+  for (int i = 0; i < 4; ++i) p.panels.push_back(rect("C" + std::to_string(i), 0, 40, 8, 6));
+  const auto bs = make_boundaries(p);
+  const auto canon = raster::canonicalise(p);
+  const auto group = raster::congruent_panels(canon);
+  ASSERT_EQ(group, (std::vector<int>{0, 1, 1, 1, 1, 2, 2, 2, 2}));
+  auto seam = [](int a, double as, int b, double bs, double len) {
+    Seam s;
+    s.panel_a = a;
+    s.panel_b = b;
+    s.a = {as, len};
+    s.b = {bs, len};
+    s.reversed = true;
+    return s;
+  };
+  std::vector<Seam> truth;
+  for (int t = 0; t < 2; ++t) {
+    const int b0 = 1 + 2 * t, b1 = b0 + 1, c0 = 5 + 2 * t, c1 = c0 + 1;
+    truth.push_back(seam(b0, 10, b1, 30, 10));  // right to left, both tubes
+    truth.push_back(seam(b1, 10, b0, 30, 10));
+    truth.push_back(seam(c0, 8, c1, 22, 6));
+    truth.push_back(seam(c1, 8, c0, 22, 6));
+    for (int k = 0; k < 2; ++k) {
+      truth.push_back(seam(0, 90 + 20 * (2 * t + k), b0 + k, 0, 10));  // A's top to the squares
+      truth.push_back(seam(b0 + k, 21, c0 + k, 0, 8));                // squares' tops to the strips
+    }
+  }
+  const std::vector<int> swap_tubes = {0, 3, 4, 1, 2, 7, 8, 5, 6};
+  std::vector<Seam> pred = truth;
+  for (Seam& s : pred) {
+    s.panel_a = swap_tubes[static_cast<size_t>(s.panel_a)];
+    s.panel_b = swap_tubes[static_cast<size_t>(s.panel_b)];
+  }
+  ASSERT_LT(score(evaluate_stitches(bs, truth, pred)).point_f1, 0.9);
+  const auto starts = renaming_starts(bs, group, truth, pred);
+  EXPECT_EQ(starts.front(), (std::vector<int>{0, 3, 4, 1, 2, 5, 6, 7, 8}));  // the votes rename B only
+  std::vector<int> back;
+  const StitchScores s = score(evaluate_stitches_interchangeable(bs, canon, group, truth, pred, {}, &back));
+  EXPECT_DOUBLE_EQ(s.point_f1, 1.0);
+  EXPECT_EQ(back, swap_tubes);  // the swap is its own inverse
+}
+
 TEST(StitchMetrics, DifferentShapesAreNotInterchangeable) {
   Pattern p;
   p.panels = {rect("A", 0, 0, 10, 10), rect("B", 0, 0, 10, 10.5), rect("C", 30, 30, 10, 10, true)};

@@ -99,8 +99,10 @@ std::vector<std::vector<int>> renaming_starts(const std::vector<Boundary>& bound
 /// the left sleeve, or which of twelve equal gores to which, is not in the pattern. This scores
 /// the predicted seams under the renaming of congruent panels that agrees best with the ground
 /// truth (right point samples, recall + precision side): hill climbing over swaps within each
-/// group (groups of up to 24 panels), from the best of the identity and renaming_starts, until no
-/// swap helps. `perm_out` (optional)
+/// group (groups of up to 24 panels), from the best of the identity, renaming_starts and the
+/// chained votes (the votes cast again on the prediction renamed by the votes so far, composed,
+/// while the renaming changes, up to 4 rounds: a chain of congruent groups such as cuffs on
+/// sleeves and cuff skirts on cuffs), until no swap helps. `perm_out` (optional)
 /// receives the renaming. With no group of two or more it is evaluate_stitches.
 StitchCounts evaluate_stitches_interchangeable(const std::vector<Boundary>& boundaries,
                                                const std::vector<raster::CanonicalBoundary>& canonical,
