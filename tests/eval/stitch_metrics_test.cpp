@@ -280,13 +280,7 @@ TEST(StitchMetrics, ChainsOfCongruentGroupsAreRenamedThroughEachOther) {
   const auto group = raster::congruent_panels(canon);
   ASSERT_EQ(group, (std::vector<int>{0, 1, 1, 1, 1, 2, 2, 2, 2}));
   auto seam = [](int a, double as, int b, double bs, double len) {
-    Seam s;
-    s.panel_a = a;
-    s.panel_b = b;
-    s.a = {as, len};
-    s.b = {bs, len};
-    s.reversed = true;
-    return s;
+    return testing_patterns::make_seam(a, as, len, b, bs, len);
   };
   std::vector<Seam> truth;
   for (int t = 0; t < 2; ++t) {
