@@ -104,6 +104,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-raise-tubes", f.no_raise_tubes,
                "leave a tube of two equal copies (a cuff's halves) with stage 1's share of the copy's belief instead of "
                "the probability that the copy has any tube partner (ablation)");
+  cmd.add_flag("--no-chained-tubes", f.no_chained_tubes,
+               "link two copies' partners that are copies themselves by their stage-1 probability, instead of only as "
+               "a tube kept already (four equal cuff skirts on four equal cuffs) (ablation)");
   cmd.add_flag("--no-copy-slots", f.no_copy_slots,
                "leave equal copies that claim separate stretches of one partner (godet inserts in the V cuts of one "
                "hem) to one copy per partner instead of one copy per stretch (ablation)");
@@ -192,6 +195,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.drop_disagreeing_cm = f.drop_disagreeing_cm;
   po.uncross_seams = !f.no_uncross;
   po.raise_tube_pairs = !f.no_raise_tubes;
+  po.chained_tubes = !f.no_chained_tubes;
   po.copy_slots_apart = !f.no_copy_slots;
   po.extend_to_corners = !f.no_extend_corners;
   if (f.corner_reach_cm >= 0) po.corner_extension.max_cm = f.corner_reach_cm;

@@ -21,6 +21,7 @@ struct PredictorFlags {
   std::string orientation = "grain";
   bool no_uncross = false;
   bool no_raise_tubes = false;
+  bool no_chained_tubes = false;
   bool no_copy_slots = false;
   bool no_extend_corners = false;
   bool no_displace_copies = false;

@@ -1167,7 +1167,8 @@ std::vector<SampleRun> copy_slots(const std::vector<const BoundaryEvidence*>& re
 
 int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
                            const std::vector<std::vector<double>>& connectivity, int max_members, double link_probability,
-                           const std::vector<bool>& clockwise, bool raise_tubes, bool copy_slots_apart) {
+                           const std::vector<bool>& clockwise, bool raise_tubes, bool copy_slots_apart,
+                           bool chained_tubes) {
   const int n = static_cast<int>(group.size());
   std::map<int, std::vector<int>> members;
   for (int i = 0; i < n; ++i) members[group[static_cast<size_t>(i)]].push_back(i);
@@ -1351,12 +1352,23 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
     }
     std::set<std::pair<int, int>> tubes;  // in-group pairs kept so far (a < b)
     auto tube_key = [](int a, int b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+    // Partners that are copies of each other are linked only as a tube already kept: stage 1 rates
+    // every pair of copies alike (the cuff skirts of a cuff's two halves, not of two cuffs).
     auto linked = [&](int g, int h, bool use_tubes) {
       for (int q : partners[static_cast<size_t>(g)])
         for (int r : partners[static_cast<size_t>(h)]) {
-          if (q == r || connectivity[static_cast<size_t>(q)][static_cast<size_t>(r)] >= link_probability) return true;
-          if (use_tubes && tubes.count(tube_key(q, r))) return true;
+          if (q == r) return true;
+          const bool copies = chained_tubes && group[static_cast<size_t>(q)] == group[static_cast<size_t>(r)];
+          if (!copies && connectivity[static_cast<size_t>(q)][static_cast<size_t>(r)] >= link_probability) return true;
+          if ((use_tubes || copies) && tubes.count(tube_key(q, r))) return true;
         }
+      return false;
+    };
+    auto on_tube = [&](int g, int h) {
+      for (int q : partners[static_cast<size_t>(g)])
+        for (int r : partners[static_cast<size_t>(h)])
+          if (q != r && group[static_cast<size_t>(q)] == group[static_cast<size_t>(r)] && tubes.count(tube_key(q, r)))
+            return true;
       return false;
     };
     for (int pass = 0; pass < 2; ++pass) {
@@ -1424,10 +1436,11 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
             clockwise[static_cast<size_t>(e.panel_a)] == clockwise[static_cast<size_t>(e.panel_b)])
           continue;
         const int q = clear_best(e.panel_a), r = clear_best(e.panel_b);
-        if (q < 0 || r < 0) continue;
-        if (q != r && connectivity[static_cast<size_t>(q)][static_cast<size_t>(r)] < link_probability &&
-            !tubes.count(tube_key(q, r)))
-          continue;
+        const bool by_best = q >= 0 && r >= 0 &&
+                             (q == r || connectivity[static_cast<size_t>(q)][static_cast<size_t>(r)] >= link_probability ||
+                              tubes.count(tube_key(q, r)));
+        // … or sewn to a tube of copies kept above (cuff skirts on a cuff's two halves).
+        if (!by_best && !(chained_tubes && on_tube(e.panel_a, e.panel_b))) continue;
         raise.push_back(k);
         ++times[e.panel_a];
         ++times[e.panel_b];
@@ -2419,7 +2432,7 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   if (options_.group_candidates)
     assign_interchangeable(evidence, interchangeable, options_.reconstruct.threshold, out.connectivity, max_copies,
                            options_.group_link_probability, clockwise, options_.raise_tube_pairs,
-                           options_.copy_slots_apart);
+                           options_.copy_slots_apart, options_.chained_tubes);
   // The outline's own junctions: stage 2's canonical boundaries unless they were resampled.
   std::vector<raster::CanonicalBoundary> canon;
   if (seam_input_.canon.resample_spacing_cm > 0) {

@@ -271,6 +271,9 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   check predict-no-alike-centres 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nac.json" --no-alike-centres -j 1
   cmp -s "$TMP/pred.json" "$TMP/pred_nac.json" && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-alike-centres: output differs without alike collar or bodice halves"; }
+  check predict-no-chained-tubes 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nct.json" --no-chained-tubes -j 1
+  cmp -s "$TMP/pred.json" "$TMP/pred_nct.json" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL predict-no-chained-tubes: output differs without copies of copies"; }
   check predict-no-short-edges 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nse.json" --no-short-edges -j 1
   [ -s "$TMP/pred_nse.json" ] && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-short-edges: no output"; }

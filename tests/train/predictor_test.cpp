@@ -687,6 +687,65 @@ TEST(AssignInterchangeable, TubesOfOppositelyDrawnCopiesTakeTheCopysWholeBelief)
   EXPECT_NEAR(probability_of(unclear, 4, 5), 0.6, 1e-9);
 }
 
+TEST(AssignInterchangeable, TubesOfCopiesOnTubesOfCopies) {
+  // Two trouser legs of two halves (0–1, 2–3: p 0.9), four equal cuffs (4–7) on them and four equal
+  // cuff skirts (8–11) on the cuffs; every pair of copies claims the other's sides. Readings of 15
+  // samples: a cuff's top 0–4 (to a half), sides 5–9, bottom 10–14 (to a skirt's top 0–4). Stage 1
+  // rates every pair of cuffs alike and high (0.8), skirts 0.5; a cuff's skirt nearly as likely
+  // as its half (0.88 against 0.9). Halves, cuffs and skirts alternate clockwise and
+  // counter-clockwise, so each half takes the cuff drawn its way, and each cuff the skirt.
+  auto r = [](int from, int to, float v) {
+    std::vector<float> p(15, 0.0f);
+    for (int k = from; k < to; ++k) p[static_cast<size_t>(k)] = v;
+    return reading(p);
+  };
+  auto claims = [&]() {
+    std::vector<PairEvidence> ev;
+    for (int h = 0; h < 4; ++h)
+      for (int c = 4; c < 8; ++c) ev.push_back({h, c, r(0, 5, 0.8f), r(0, 5, 0.8f), 0.9});
+    for (int c = 4; c < 8; ++c)
+      for (int d = c + 1; d < 8; ++d) ev.push_back({c, d, r(5, 10, 0.6f), r(5, 10, 0.6f), 0.6});
+    for (int c = 4; c < 8; ++c)
+      for (int k = 8; k < 12; ++k) ev.push_back({c, k, r(10, 15, 0.8f), r(0, 5, 0.8f), 0.88});
+    for (int k = 8; k < 12; ++k)
+      for (int l = k + 1; l < 12; ++l) ev.push_back({k, l, r(5, 10, 0.6f), r(5, 10, 0.6f), 0.5});
+    return ev;
+  };
+  const std::vector<int> group = {0, 1, 2, 3, 4, 4, 4, 4, 5, 5, 5, 5};
+  std::vector<std::vector<double>> conn(12, std::vector<double>(12, 0.1));
+  conn[0][1] = conn[1][0] = conn[2][3] = conn[3][2] = 0.9;
+  for (int c = 4; c < 12; ++c)
+    for (int d = 4; d < 12; ++d)
+      if (c != d && group[static_cast<size_t>(c)] == group[static_cast<size_t>(d)]) conn[c][d] = c < 8 ? 0.8 : 0.5;
+  std::vector<bool> clockwise;
+  for (int i = 0; i < 12; ++i) clockwise.push_back(i % 2 == 0);
+  auto probability_of = [](const std::vector<PairEvidence>& ev, int a, int b) {
+    for (const auto& e : ev)
+      if (e.panel_a == a && e.panel_b == b) return e.pair_probability;
+    return -1.0;
+  };
+  auto ev = claims();
+  assign_interchangeable(ev, group, 0.2, conn, 0, 0.7, clockwise, true, false, true);
+  for (int h = 0; h < 4; ++h) EXPECT_TRUE(has_pair(ev, h, 4 + h)) << h;
+  for (int c = 4; c < 8; ++c) EXPECT_TRUE(has_pair(ev, c, c + 4)) << c;
+  // The skirts' tubes follow the cuffs' tubes, not stage 1's rating of two cuffs; the cuffs'
+  // tubes, whose strongest partner is not clear (0.9 against 0.88), are raised for being sewn to
+  // the skirts' tubes: 1 − 0.2³.
+  EXPECT_NEAR(probability_of(ev, 4, 5), 1 - 0.2 * 0.2 * 0.2, 1e-9);
+  EXPECT_NEAR(probability_of(ev, 6, 7), 1 - 0.2 * 0.2 * 0.2, 1e-9);
+  EXPECT_TRUE(has_pair(ev, 8, 9));
+  EXPECT_TRUE(has_pair(ev, 10, 11));
+  for (auto [a, b] : {std::make_pair(4, 6), std::make_pair(4, 7), std::make_pair(5, 6), std::make_pair(5, 7),
+                      std::make_pair(8, 10), std::make_pair(8, 11), std::make_pair(9, 10), std::make_pair(9, 11)})
+    EXPECT_FALSE(has_pair(ev, a, b)) << a << "-" << b;
+  // Without chained tubes, two cuffs rated 0.8 link any two skirts, and the cuffs' tubes keep
+  // their own probability.
+  auto plain = claims();
+  assign_interchangeable(plain, group, 0.2, conn, 0, 0.7, clockwise, true, false, false);
+  EXPECT_TRUE(has_pair(plain, 8, 10));
+  EXPECT_NEAR(probability_of(plain, 4, 5), 0.6, 1e-9);
+}
+
 TEST(EdgeLengths, StretchesBetweenCornersAroundTheLoop) {
   const auto lengths = edge_lengths({{30, 0, 10}, {}}, {50, 20});
   ASSERT_EQ(lengths.size(), 2u);

@@ -294,6 +294,9 @@ struct PredictorOptions {
   /// no garment lower; strict 0.8392 → 0.8395 (gc-mean 0.8175 → 0.8162: tubes of copies the file
   /// names the other way round).
   bool raise_tube_pairs = true;
+  /// Tubes of copies sewn to tubes of copies decided through the tubes they are sewn to
+  /// (assign_interchangeable's `chained_tubes`): four equal cuff skirts on four equal cuffs.
+  bool chained_tubes = true;
   /// Copies that claim two or more separate stretches of one partner, each about as long as a
   /// copy's own sewn length (two equal godet inserts, the two V cuts of one skirt panel's hem), are
   /// shared out one per stretch instead of one per partner; copies spread so are not given to a
@@ -593,11 +596,15 @@ int exchange_collar_partners(std::vector<PairEvidence>& evidence, const std::vec
 /// and the two V cuts of one hem — q is served first and keeps one free copy per run, each pair's
 /// reading of q cleared outside its run; a copy spread so is not given to a later partner that
 /// finds every copy taken (that partner keeps none).
+/// `chained_tubes`: partners that are copies of each other (one group) are linked only as a tube
+/// kept already, never by their stage-1 probability (which is alike for every pair of copies), and
+/// a tube whose two copies are sewn to the two halves of such a tube is raised as above without a
+/// clearly strongest partner: the cuff skirts sewn to one cuff's two halves, of four equal cuffs.
 /// Returns the number of pairs removed.
 int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
                            const std::vector<std::vector<double>>& connectivity = {}, int max_members = 0,
                            double link_probability = 0.5, const std::vector<bool>& clockwise = {},
-                           bool raise_tubes = false, bool copy_slots_apart = false);
+                           bool raise_tubes = false, bool copy_slots_apart = false, bool chained_tubes = false);
 
 /// Per pair (a < b) made a candidate as a twin's pair: the candidate pairs (a < b) that made it.
 using TwinSources = std::map<std::pair<int, int>, std::vector<std::pair<int, int>>>;
