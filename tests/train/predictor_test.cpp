@@ -427,6 +427,13 @@ bool has_pair(const std::vector<PairEvidence>& ev, int a, int b) {
   return false;
 }
 
+// The pair probability of (a, b) in `ev`; −1 where the pair is not there.
+double probability_of(const std::vector<PairEvidence>& ev, int a, int b) {
+  for (const auto& e : ev)
+    if (e.panel_a == a && e.panel_b == b) return e.pair_probability;
+  return -1.0;
+}
+
 TEST(AssignInterchangeable, EachPartnerGetsItsOwnCopy) {
   // Two sleeve halves, four equal cuffs: the halves' claims on the same stretch of the cuffs go to
   // two different cuffs, and their pairs with the other cuffs are removed.
@@ -654,11 +661,6 @@ TEST(AssignInterchangeable, TubesOfOppositelyDrawnCopiesTakeTheCopysWholeBelief)
       if (c != d) conn[c][d] = 0.5;
   // Halves and cuffs alternate clockwise / counter-clockwise: each tube joins a cuff of each way.
   const std::vector<bool> clockwise = {true, false, true, false, true, false, true, false};
-  auto probability_of = [](const std::vector<PairEvidence>& ev, int a, int b) {
-    for (const auto& e : ev)
-      if (e.panel_a == a && e.panel_b == b) return e.pair_probability;
-    return -1.0;
-  };
   auto ev = cuff_claims(4, 4, true);
   assign_interchangeable(ev, group, 0.2, conn, 0, 0.7, clockwise, true);
   ASSERT_EQ(ev.size(), 6u);
@@ -719,11 +721,6 @@ TEST(AssignInterchangeable, TubesOfCopiesOnTubesOfCopies) {
       if (c != d && group[static_cast<size_t>(c)] == group[static_cast<size_t>(d)]) conn[c][d] = c < 8 ? 0.8 : 0.5;
   std::vector<bool> clockwise;
   for (int i = 0; i < 12; ++i) clockwise.push_back(i % 2 == 0);
-  auto probability_of = [](const std::vector<PairEvidence>& ev, int a, int b) {
-    for (const auto& e : ev)
-      if (e.panel_a == a && e.panel_b == b) return e.pair_probability;
-    return -1.0;
-  };
   auto ev = claims();
   assign_interchangeable(ev, group, 0.2, conn, 0, 0.7, clockwise, true, false, true);
   for (int h = 0; h < 4; ++h) EXPECT_TRUE(has_pair(ev, h, 4 + h)) << h;
