@@ -27,6 +27,11 @@ expect_absent() {  # expect_absent NAME PATH
   if [ ! -e "$2" ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1: $2 was left behind"; fi
 }
 has_command() { "$BIN" --help 2>/dev/null | grep -qE "^  $1( |$)"; }
+predict_unchanged() {  # predict_unchanged NAME FLAG WHY: skirt_dart predicted with FLAG gives $TMP/pred.json
+  check "$1" 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/$1.json" "$2" -j 1
+  cmp -s "$TMP/pred.json" "$TMP/$1.json" && pass=$((pass + 1)) \
+    || { fail=$((fail + 1)); echo "FAIL $1: output differs $3"; }
+}
 
 check version 0 "$BIN" --version
 expect_output version "seamnet"
@@ -239,15 +244,9 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   check predict-max-partners 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred2.json" --max-partners 1 -j 1
   check predict-no-displace-copies 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred3.json" --no-displace-copies -j 1
   # No identical panels in this pattern: --no-ring changes nothing.
-  check predict-no-ring 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nr.json" --no-ring -j 1
-  cmp -s "$TMP/pred.json" "$TMP/pred_nr.json" && pass=$((pass + 1)) \
-    || { fail=$((fail + 1)); echo "FAIL predict-no-ring: output differs without identical panels"; }
-  check predict-no-ring-partners 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nrp.json" --no-ring-partners -j 1
-  cmp -s "$TMP/pred.json" "$TMP/pred_nrp.json" && pass=$((pass + 1)) \
-    || { fail=$((fail + 1)); echo "FAIL predict-no-ring-partners: output differs without a ring"; }
-  check predict-no-group-candidates 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ng.json" --no-group-candidates -j 1
-  cmp -s "$TMP/pred.json" "$TMP/pred_ng.json" && pass=$((pass + 1)) \
-    || { fail=$((fail + 1)); echo "FAIL predict-no-group-candidates: output differs without identical panels"; }
+  predict_unchanged predict-no-ring --no-ring "without identical panels"
+  predict_unchanged predict-no-ring-partners --no-ring-partners "without a ring"
+  predict_unchanged predict-no-group-candidates --no-group-candidates "without identical panels"
   check predict-no-junction-directions 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_njd.json" \
     --no-junction-directions -j 1
   check predict-no-uncross 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nu.json" --no-uncross -j 1
@@ -256,24 +255,12 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   check predict-collar-edge-bad 105 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ceb.json" \
     --collar-edge-probability 2 -j 1
   expect_absent predict-collar-edge-bad "$TMP/pred_ceb.json"
-  check predict-no-raise-tubes 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nrt.json" --no-raise-tubes -j 1
-  cmp -s "$TMP/pred.json" "$TMP/pred_nrt.json" && pass=$((pass + 1)) \
-    || { fail=$((fail + 1)); echo "FAIL predict-no-raise-tubes: output differs without identical panels"; }
-  check predict-no-collar-lengths 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ncl.json" --no-collar-lengths -j 1
-  cmp -s "$TMP/pred.json" "$TMP/pred_ncl.json" && pass=$((pass + 1)) \
-    || { fail=$((fail + 1)); echo "FAIL predict-no-collar-lengths: output differs without collars"; }
-  check predict-no-collar-exchange 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nce.json" --no-collar-exchange -j 1
-  cmp -s "$TMP/pred.json" "$TMP/pred_nce.json" && pass=$((pass + 1)) \
-    || { fail=$((fail + 1)); echo "FAIL predict-no-collar-exchange: output differs without collars"; }
-  check predict-no-collar-ungather 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_ncu.json" --no-collar-ungather -j 1
-  cmp -s "$TMP/pred.json" "$TMP/pred_ncu.json" && pass=$((pass + 1)) \
-    || { fail=$((fail + 1)); echo "FAIL predict-no-collar-ungather: output differs without collars"; }
-  check predict-no-alike-centres 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nac.json" --no-alike-centres -j 1
-  cmp -s "$TMP/pred.json" "$TMP/pred_nac.json" && pass=$((pass + 1)) \
-    || { fail=$((fail + 1)); echo "FAIL predict-no-alike-centres: output differs without alike collar or bodice halves"; }
-  check predict-no-chained-tubes 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nct.json" --no-chained-tubes -j 1
-  cmp -s "$TMP/pred.json" "$TMP/pred_nct.json" && pass=$((pass + 1)) \
-    || { fail=$((fail + 1)); echo "FAIL predict-no-chained-tubes: output differs without copies of copies"; }
+  predict_unchanged predict-no-raise-tubes --no-raise-tubes "without identical panels"
+  predict_unchanged predict-no-collar-lengths --no-collar-lengths "without collars"
+  predict_unchanged predict-no-collar-exchange --no-collar-exchange "without collars"
+  predict_unchanged predict-no-collar-ungather --no-collar-ungather "without collars"
+  predict_unchanged predict-no-alike-centres --no-alike-centres "without alike collar or bodice halves"
+  predict_unchanged predict-no-chained-tubes --no-chained-tubes "without copies of copies"
   check predict-no-short-edges 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nse.json" --no-short-edges -j 1
   [ -s "$TMP/pred_nse.json" ] && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-short-edges: no output"; }
