@@ -30,6 +30,7 @@ struct ConvertArgs {
   bool join_halves = false;
   double cut = 0;
   bool godets = false;
+  bool godet_skirt = false;
   bool tiers = false;
   uint64_t seed = 1;
   int64_t anonymise = -1;
@@ -64,8 +65,9 @@ void run_convert(const ConvertArgs& a) {
     pattern = std::move(stitched);
   }
   int styled = -1;
-  if (a.godets || a.tiers) {
-    StyledPattern st = add_style(pattern, a.godets ? Style::kGodets : Style::kTiers, a.seed);
+  if (a.godets || a.godet_skirt || a.tiers) {
+    const Style style = a.godets ? Style::kGodets : a.godet_skirt ? Style::kGodetSkirt : Style::kTiers;
+    StyledPattern st = add_style(pattern, style, a.seed);
     styled = st.added;
     st.pattern.warnings = pattern.warnings;
     pattern = std::move(st.pattern);
@@ -86,7 +88,7 @@ void run_convert(const ConvertArgs& a) {
     if (a.join_halves) std::cout << " (" << joined << " pair" << (joined == 1 ? "" : "s") << " of halves joined)";
     if (a.cut > 0) std::cout << " (" << cuts << " panel" << (cuts == 1 ? "" : "s") << " cut)";
     if (styled >= 0)
-      std::cout << " (" << styled << (a.godets ? " godet insert" : " tier piece") << (styled == 1 ? "" : "s") << " added)";
+      std::cout << " (" << styled << (a.godets || a.godet_skirt ? " godet insert" : " tier piece") << (styled == 1 ? "" : "s") << " added)";
     std::cout << "\n";
   }
 }
@@ -112,10 +114,16 @@ void register_convert(CLI::App& app) {
   cmd->add_flag("--godets", args->godets,
                 "Cut V notches into the skirts' hems and sew a triangular insert into each, as `dataset build "
                 "--godets` does for training (after --cut)");
+  cmd->add_flag("--godet-skirt", args->godet_skirt,
+                "Make the skirt a GodetSkirt as GarmentCode builds one: its hems filled with V cuts, one upright "
+                "triangular insert (the same piece for every cut) sewn into each; only skirts with straight, level "
+                "hems and no slit")
+      ->excludes("--godets");
   cmd->add_flag("--tiers", args->tiers,
                 "Sew one or two tiers under the skirts' hems, as `dataset build --tiers` does for training")
-      ->excludes("--godets");
-  cmd->add_option("--seed", args->seed, "With --cut, --godets, --tiers: which panels, and where")->capture_default_str();
+      ->excludes("--godets")
+      ->excludes("--godet-skirt");
+  cmd->add_option("--seed", args->seed, "With --cut, --godets, --godet-skirt, --tiers: which panels, and where")->capture_default_str();
   cmd->add_option("--anonymise", args->anonymise,
                   "Write the pattern as `eval stitches --anonymise SEED` scores this file: panels shuffled, named "
                   "panel_0, panel_1, …, labels and placement removed (stitches kept)")

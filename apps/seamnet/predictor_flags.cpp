@@ -61,6 +61,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-alike-centres", f.no_alike_centres,
                "leave two alike collar or bodice pieces unsewn to each other even where a sure pair's map lights a "
                "free edge of each, such as a collar's two back halves at the centre back (ablation)");
+  cmd.add_flag("--no-insert-unsewn", f.no_insert_unsewn,
+               "leave a panel with no seam unsewn instead of letting it into a seam between two others whose sides it "
+               "matches, such as a four-panel skirt's side panels (ablation)");
   cmd.add_flag("--no-short-edges", f.no_short_edges,
                "drop runs under the minimum length even when they snap to a whole short edge, such as a collar's tip "
                "(ablation)");
@@ -107,6 +110,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-chained-tubes", f.no_chained_tubes,
                "link two copies' partners that are copies themselves by their stage-1 probability, instead of only as "
                "a tube kept already (four equal cuff skirts on four equal cuffs) (ablation)");
+  cmd.add_flag("--no-cut-slots", f.no_cut_slots,
+               "read a partner's stretch lit across several equal copies as one slot, instead of splitting it into "
+               "the V cuts it holds (godet inserts in cuts side by side along a hem; ablation)");
   cmd.add_flag("--no-copy-slots", f.no_copy_slots,
                "leave equal copies that claim separate stretches of one partner (godet inserts in the V cuts of one "
                "hem) to one copy per partner instead of one copy per stretch (ablation)");
@@ -173,6 +179,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.collar_exchange = !f.no_collar_exchange;
   po.collar_ungather = !f.no_collar_ungather;
   po.alike_centres = !f.no_alike_centres;
+  po.insert_unsewn = !f.no_insert_unsewn;
   po.reconstruct.short_whole_edges = !f.no_short_edges;
   po.copies_by_loop_direction = !f.no_loop_direction;
   po.labels_by_loop_direction = !f.no_loop_direction;
@@ -197,6 +204,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.raise_tube_pairs = !f.no_raise_tubes;
   po.chained_tubes = !f.no_chained_tubes;
   po.copy_slots_apart = !f.no_copy_slots;
+  po.cut_slots = !f.no_cut_slots;
   po.extend_to_corners = !f.no_extend_corners;
   if (f.corner_reach_cm >= 0) po.corner_extension.max_cm = f.corner_reach_cm;
   po.twin_candidates = !f.no_twin_candidates;

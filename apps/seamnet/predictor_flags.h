@@ -31,6 +31,8 @@ struct PredictorFlags {
   bool no_collar_exchange = false;
   bool no_collar_ungather = false;
   bool no_alike_centres = false;
+  bool no_insert_unsewn = false;
+  bool no_cut_slots = false;
   bool no_short_edges = false;
   double corner_reach_cm = -1;
   bool no_twin_candidates = false;

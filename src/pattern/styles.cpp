@@ -58,6 +58,27 @@ Panel new_piece(const Panel& like, std::string name, const std::vector<Curve>& l
   return p;
 }
 
+// Appends to `chain` the hem piece ending at s, then a V cut s → apex → e, its three vertices
+// added to the panel; returns the vertex at e (where the next piece starts).
+int append_cut(Panel& panel, std::vector<Edge>& chain, Edge piece, const Vec2& s, const Vec2& apex, const Vec2& e) {
+  const int vs = static_cast<int>(panel.vertices.size());
+  panel.vertices.push_back(s);
+  panel.vertices.push_back(apex);
+  panel.vertices.push_back(e);
+  piece.v1 = vs;
+  chain.push_back(piece);
+  Edge down, up;
+  down.v0 = vs;
+  down.v1 = vs + 1;
+  down.curve = Curve::line(s, apex);
+  up.v0 = vs + 1;
+  up.v1 = vs + 2;
+  up.curve = Curve::line(apex, e);
+  chain.push_back(down);
+  chain.push_back(up);
+  return vs + 2;
+}
+
 }  // namespace
 
 std::optional<int> skirt_hem(const Pattern& pattern, int index) {
@@ -128,22 +149,7 @@ StyledPattern add_godets(const Pattern& pattern, const GodetOptions& o) {
       const Vec2 into = inward(panel, c.tangent(tm));
       const Vec2 apex = c.point(tm) + depth * into;
       const Vec2 s = piece.curve.end(), e = after.start();
-      const int vs = static_cast<int>(panel.vertices.size());
-      panel.vertices.push_back(s);
-      panel.vertices.push_back(apex);
-      panel.vertices.push_back(e);
-      piece.v1 = vs;
-      chain.push_back(piece);
-      Edge down, up;
-      down.v0 = vs;
-      down.v1 = vs + 1;
-      down.curve = Curve::line(s, apex);
-      up.v0 = vs + 1;
-      up.v1 = vs + 2;
-      up.curve = Curve::line(apex, e);
-      chain.push_back(down);
-      chain.push_back(up);
-      prev_vertex = vs + 2;
+      prev_vertex = append_cut(panel, chain, piece, s, apex, e);
       from = s1;
 
       // The insert: apex at the cut's apex, its sides as long as the cut's, opened wider.
@@ -176,6 +182,113 @@ StyledPattern add_godets(const Pattern& pattern, const GodetOptions& o) {
     for (Stitch& st : p.stitches)
       for (EdgeRef* r : {&st.a, &st.b})
         if (r->panel == w && r->edge > k) r->edge += 3 * n;
+  }
+  out.added = static_cast<int>(inserts.size());
+  for (Panel& ins : inserts) p.panels.push_back(std::move(ins));
+  p.stitches.insert(p.stitches.end(), added_stitches.begin(), added_stitches.end());
+  for (const Panel& panel : p.panels) validate_panel(panel);
+  return out;
+}
+
+StyledPattern add_godet_skirt(const Pattern& pattern, const GodetSkirtOptions& o) {
+  SEAMNET_CHECK(o.min_inserts >= 1 && o.max_inserts >= o.min_inserts, "godet skirt: insert counts must satisfy 1 ≤ min ≤ max");
+  StyledPattern out;
+  out.pattern = pattern;
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double count_u = unit(rng), width_u = unit(rng), depth_u = unit(rng), gap_u = unit(rng);
+  const int n = std::min(o.max_inserts, o.min_inserts + static_cast<int>(count_u * (o.max_inserts - o.min_inserts + 1)));
+  const double width = o.min_width_cm + width_u * (o.max_width_cm - o.min_width_cm);
+  const double depth = o.min_depth_cm + depth_u * (o.max_depth_cm - o.min_depth_cm);
+  const double gap = std::max(0.5, gap_u * o.max_gap_cm);  // no hem piece shorter than 0.25 cm
+  const double side = std::hypot(0.5 * width, depth);  // of the insert, and of every cut
+  const int n0 = static_cast<int>(pattern.panels.size());
+  // Every skirt panel must be a base: a straight, level hem and no slit.
+  std::vector<std::pair<int, int>> bases;  // (panel, hem edge)
+  for (int w = 0; w < n0; ++w) {
+    if (!is_skirt(pattern, w)) continue;
+    const std::optional<int> hem = skirt_hem(pattern, w);
+    if (!hem) return out;
+    const Panel& panel = pattern.panels[static_cast<size_t>(w)];
+    const Curve& c = panel.edges[static_cast<size_t>(*hem)].curve;
+    const Vec2 chord = c.end() - c.start();
+    if (c.kind() != CurveKind::kLine || std::abs(chord.y()) > std::tan(o.max_hem_tilt_deg * 3.14159265358979323846 / 180.0) * std::abs(chord.x()))
+      return out;
+    std::set<int> sewn;
+    for (const Stitch& st : pattern.stitches) {
+      if (st.a.panel == w) sewn.insert(st.a.edge);
+      if (st.b.panel == w) sewn.insert(st.b.edge);
+    }
+    const auto [lo, hi] = panel.bbox();
+    for (int k = 0; k < static_cast<int>(panel.edges.size()); ++k)
+      if (k != *hem && !sewn.count(k) && panel.edges[static_cast<size_t>(k)].curve.length() >= 2.0 &&
+          panel.edges[static_cast<size_t>(k)].curve.point(0.5).y() < 0.5 * (lo.y() + hi.y()))
+        return out;  // a slit (Skirt2's cuts of a few mm at the hem's corners do not count)
+    bases.push_back({w, *hem});
+  }
+  if (bases.empty()) return out;
+  Pattern& p = out.pattern;
+  std::vector<Panel> inserts;
+  std::vector<Stitch> added_stitches;
+  for (const auto& [w, k] : bases) {
+    Panel& panel = p.panels[static_cast<size_t>(w)];
+    const Edge hem_edge = panel.edges[static_cast<size_t>(k)];
+    const Curve& c = hem_edge.curve;
+    const double length = c.length();
+    double cut = (length - gap * n) / n, gap_here = gap;
+    if (cut < 1.0) {  // as GarmentCode: 1 cm cuts, the gaps what is left
+      cut = 1.0;
+      gap_here = (length - cut * n) / n;
+    }
+    double cut_depth;
+    if (side > 0.5 * cut) {
+      cut_depth = std::sqrt(side * side - 0.25 * cut * cut);
+    } else {  // the cut would be wider than the insert's sides reach: 1 cm deep, narrower
+      cut_depth = 1.0;
+      cut = 2.0 * std::sqrt(side * side - 1.0);
+    }
+    const Vec2 along = (c.end() - c.start()).normalized();
+    const Vec2 into = inward(panel, along);
+    std::vector<Edge> chain;
+    int prev_vertex = hem_edge.v0;
+    double from = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double s0 = 0.5 * gap_here + i * (cut + gap_here), s1 = s0 + cut;
+      const Vec2 s = c.start() + s0 * along, e = c.start() + s1 * along;
+      const Vec2 apex = 0.5 * (s + e) + cut_depth * into;
+      Edge piece = hem_edge;
+      piece.curve = Curve::line(c.start() + from * along, s);
+      piece.v0 = prev_vertex;
+      prev_vertex = append_cut(panel, chain, piece, s, apex, e);
+      from = s1;
+      // The insert as GarmentCode draws it, the same piece for every cut: (0, 0) → (w/2, d) → (w, 0),
+      // its base below the hem, apex up whatever the hem's direction; each side sewn to the cut's
+      // side on the same hand, hem end to hem end.
+      const Vec2 bl = apex + Vec2(-0.5 * width, -depth), br = apex + Vec2(0.5 * width, -depth);
+      const int index = n0 + static_cast<int>(inserts.size());
+      inserts.push_back(new_piece(panel, "godet_" + panel.name + "_" + std::to_string(i),
+                                  {Curve::line(bl, apex), Curve::line(apex, br), Curve::line(br, bl)}));
+      const int first = k + 1 + 3 * i;  // s → apex, then apex → e
+      const bool s_left = s.x() < e.x();
+      // s → apex runs up; edge 0 (bl → apex) up too, edge 1 (apex → br) down.
+      added_stitches.push_back({EdgeRef{w, first}, EdgeRef{index, s_left ? 0 : 1}, s_left});
+      added_stitches.push_back({EdgeRef{w, first + 1}, EdgeRef{index, s_left ? 1 : 0}, s_left});
+    }
+    Edge last = hem_edge;
+    last.curve = Curve::line(c.start() + from * along, c.end());
+    last.v0 = prev_vertex;
+    chain.push_back(last);
+    panel.edges.erase(panel.edges.begin() + k);
+    panel.edges.insert(panel.edges.begin() + k, chain.begin(), chain.end());
+    for (Stitch& st : p.stitches)
+      for (EdgeRef* r : {&st.a, &st.b})
+        if (r->panel == w && r->edge > k) r->edge += 3 * n;
+  }
+  bool crossing = false;
+  for (const auto& [w, k] : bases) crossing = crossing || !find_self_intersection(p.panels[static_cast<size_t>(w)]).empty();
+  if (crossing) {  // a cut through a dart: the garment stays as it was
+    out.pattern = pattern;
+    return out;
   }
   out.added = static_cast<int>(inserts.size());
   for (Panel& ins : inserts) p.panels.push_back(std::move(ins));
@@ -294,6 +407,11 @@ StyledPattern add_style(const Pattern& pattern, Style style, uint64_t seed) {
     GodetOptions o;
     o.seed = seed;
     return add_godets(pattern, o);
+  }
+  if (style == Style::kGodetSkirt) {
+    GodetSkirtOptions o;
+    o.seed = seed;
+    return add_godet_skirt(pattern, o);
   }
   TierOptions o;
   o.seed = seed;

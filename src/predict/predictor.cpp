@@ -1124,7 +1124,8 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
 // `join_cm` joined, each kept when its length is within [1/max_ratio, max_ratio] × the copies' own
 // lit length. Empty unless there are at least two.
 std::vector<SampleRun> copy_slots(const std::vector<const BoundaryEvidence*>& readings, double copy_cm,
-                                  double threshold, double join_cm, double max_ratio) {
+                                  double threshold, double join_cm, double max_ratio,
+                                  const std::vector<double>* corners = nullptr) {
   if (readings.empty() || copy_cm <= 0) return {};
   const size_t S = readings.front()->prob.size();
   std::vector<float> peak(S, 0.0f);
@@ -1156,10 +1157,59 @@ std::vector<SampleRun> copy_slots(const std::vector<const BoundaryEvidence*>& re
     }
   }
   std::vector<SampleRun> slots;
+  const std::vector<double>& pos = readings.front()->position_cm;
+  const double loop = pos.empty() ? 0.0 : pos.back() + spacing;
   for (const SampleRun& r : joined) {
-    if (r.count >= S) return {};  // the whole outline: no separate stretches
     const double ratio = static_cast<double>(r.count) * spacing / copy_cm;
-    if (ratio >= 1.0 / max_ratio && ratio <= max_ratio) slots.push_back(r);
+    if (ratio >= 1.0 / max_ratio && ratio <= max_ratio && r.count < S) {
+      slots.push_back(r);
+      continue;
+    }
+    // A run several copies long (V cuts side by side filling a hem, the maps lit across them
+    // all): its V cuts, three corners whose two stretches are equal (to 10 %) and together one
+    // copy long (to 30 %), become the slots.
+    if (corners == nullptr || corners->size() < 3 || ratio < 1.5 || pos.size() != S || loop <= 0) {
+      if (r.count >= S) return {};  // the whole outline: no separate stretches
+      continue;
+    }
+    std::vector<double> c = *corners;
+    std::sort(c.begin(), c.end());
+    const double from = pos[r.first], run_cm = static_cast<double>(r.count) * spacing;
+    // A cut may reach past the run's ends by a quarter of a copy (the maps fade before corners).
+    const double reach = std::max(join_cm, 0.25 * copy_cm);
+    auto inside = [&](double x) {  // distance along the run from its start (< 0 before it)
+      const double d = std::fmod(x - from + 2 * loop, loop);
+      return d <= run_cm + reach ? d : (d >= loop - reach ? d - loop : -1e9);
+    };
+    const size_t m = c.size();
+    std::vector<SampleRun> cuts;
+    for (size_t k = 0; k < m; ++k) {
+      const double c0 = c[k], c1 = c[(k + 1) % m] + (k + 1 >= m ? loop : 0.0);
+      const double c2 = c[(k + 2) % m] + (k + 2 >= m ? loop : 0.0);
+      const double l1 = c1 - c0, l2 = c2 - c1;
+      if (l1 <= 0 || l2 <= 0 || std::abs(l1 - l2) > 0.1 * std::max(l1, l2)) continue;
+      if (l1 + l2 < copy_cm / 1.3 || l1 + l2 > copy_cm * 1.3) continue;
+      if (inside(c0) < -reach || inside(std::fmod(c2, loop)) < -reach) continue;
+      // The samples from c0 to c2.
+      size_t first = S, count = 0;
+      for (size_t i = 0; i < S; ++i) {
+        const double d = std::fmod(pos[i] - c0 + 2 * loop, loop);
+        if (d <= l1 + l2) {
+          if (first == S || std::fmod(pos[first] - c0 + 2 * loop, loop) > d) first = i;
+          ++count;
+        }
+      }
+      if (count == 0) continue;
+      if (!cuts.empty()) {  // cuts do not overlap (a V's second half and the next V's first)
+        const SampleRun& last = cuts.back();
+        if (run_overlap(last, {first, count}, S) > 0) continue;
+      }
+      cuts.push_back({first, count});
+    }
+    if (cuts.size() >= 2)
+      for (const SampleRun& v : cuts) slots.push_back(v);
+    else if (r.count >= S)
+      return {};
   }
   if (slots.size() < 2) return {};
   return slots;
@@ -1168,7 +1218,7 @@ std::vector<SampleRun> copy_slots(const std::vector<const BoundaryEvidence*>& re
 int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
                            const std::vector<std::vector<double>>& connectivity, int max_members, double link_probability,
                            const std::vector<bool>& clockwise, bool raise_tubes, bool copy_slots_apart,
-                           bool chained_tubes) {
+                           bool chained_tubes, const std::vector<std::vector<double>>* corners) {
   const int n = static_cast<int>(group.size());
   std::map<int, std::vector<int>> members;
   for (int i = 0; i < n; ++i) members[group[static_cast<size_t>(i)]].push_back(i);
@@ -1222,19 +1272,21 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
     }
     return std::make_pair(lit_cm, loop_cm);
   };
-  auto slots_of = [&](const std::vector<size_t>& pairs, int g) {
+  auto slots_of = [&](const std::vector<size_t>& pairs, int g, int partner) {
     const auto [copy_cm, copy_loop_cm] = copy_length(pairs, g);
     if (copy_cm < kSlotMinCopyShare * copy_loop_cm) return std::vector<SampleRun>{};
     std::vector<const BoundaryEvidence*> readings;
     for (size_t k : pairs) readings.push_back(&partner_reading(k, g));
-    return copy_slots(readings, copy_cm, threshold, kSlotJoinCm, kSlotMaxRatio);
+    const std::vector<double>* partner_corners =
+        corners != nullptr && static_cast<size_t>(partner) < corners->size() ? &(*corners)[static_cast<size_t>(partner)] : nullptr;
+    return copy_slots(readings, copy_cm, threshold, kSlotJoinCm, kSlotMaxRatio, partner_corners);
   };
   std::vector<Item> items;
   for (auto& [key, pairs] : claims) {
     if (pairs.size() < 2) continue;
     size_t strength = 0;
     for (size_t k : pairs) strength = std::max(strength, count_on(partner_side(k, key.first)));
-    const bool slots = copy_slots_apart && !slots_of(pairs, key.first).empty();
+    const bool slots = copy_slots_apart && !slots_of(pairs, key.first, key.second).empty();
     items.push_back({key.first, key.second, strength, pairs, slots});
   }
   // Partners with slots share out their copies first; then by strength.
@@ -1282,7 +1334,7 @@ int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vecto
       std::vector<size_t> free;
       for (size_t m : order)
         if (!removed[it.pairs[m]] && taken_share(it.pairs[m]) < 0.5) free.push_back(it.pairs[m]);
-      std::vector<SampleRun> slots = free.size() >= 2 ? slots_of(free, it.group) : std::vector<SampleRun>{};
+      std::vector<SampleRun> slots = free.size() >= 2 ? slots_of(free, it.group, it.partner) : std::vector<SampleRun>{};
       if (!slots.empty()) {
         const double copy_cm = copy_length(free, it.group).first;
         const double spacing = sample_spacing(partner_reading(free.front(), it.group));
@@ -2426,13 +2478,6 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
       (twin_sources.count({e.panel_a, e.panel_b}) ? twin_added : base).push_back(std::move(e));
     evidence = std::move(base);
   }
-  std::vector<bool> clockwise;
-  if (loops && options_.copies_by_loop_direction)
-    for (const Boundary& b : boundaries) clockwise.push_back(b.is_clockwise());
-  if (options_.group_candidates)
-    assign_interchangeable(evidence, interchangeable, options_.reconstruct.threshold, out.connectivity, max_copies,
-                           options_.group_link_probability, clockwise, options_.raise_tube_pairs,
-                           options_.copy_slots_apart, options_.chained_tubes);
   // The outline's own junctions: stage 2's canonical boundaries unless they were resampled.
   std::vector<raster::CanonicalBoundary> canon;
   if (seam_input_.canon.resample_spacing_cm > 0) {
@@ -2444,6 +2489,13 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   }
   // Each panel's corners (stored-loop positions), for the collar, ring and corner steps.
   const std::vector<std::vector<double>> corners = real_vertices(canon, options_.reconstruct.corner_turn_deg);
+  std::vector<bool> clockwise;
+  if (loops && options_.copies_by_loop_direction)
+    for (const Boundary& b : boundaries) clockwise.push_back(b.is_clockwise());
+  if (options_.group_candidates)
+    assign_interchangeable(evidence, interchangeable, options_.reconstruct.threshold, out.connectivity, max_copies,
+                           options_.group_link_probability, clockwise, options_.raise_tube_pairs,
+                           options_.copy_slots_apart, options_.chained_tubes, options_.cut_slots ? &corners : nullptr);
   // … and its vertices with a gentler turn, for the twin lengths and the collar steps.
   const std::vector<std::vector<double>> vertices = real_vertices(canon, options_.twins.vertex_turn_deg);
   if (options_.collar_edge_probability > 0) {
@@ -2535,6 +2587,12 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
                                options_.alike_centre_options, options_.directions);
   }
   dbg("alike centres");
+  if (options_.insert_unsewn) {
+    std::vector<bool> skirt(static_cast<size_t>(n));
+    for (size_t i = 0; i < static_cast<size_t>(n); ++i) skirt[i] = is_skirt(out.labels[i]);
+    added += insert_unsewn_panels(rec.seams, boundaries, corners, skirt, options_.insert_options);
+  }
+  dbg("inserted");
   if (options_.extend_to_corners)
     added += extend_to_corners(rec.seams, boundaries, corners, options_.corner_extension);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);

@@ -98,6 +98,13 @@ if has_command convert; then
   expect_output convert-tiers "5 panels, 9 stitches (2 tier pieces added)"
   check convert-tiers-none 0 "$BIN" convert "$DATA/raster/front_halves.json" -o "$TMP/tiers0.json" --tiers
   expect_output convert-tiers-none "(0 tier pieces added)"
+  # GarmentCode's own GodetSkirt: straight, level hems filled with cuts, one insert piece for all.
+  check convert-godet-skirt 0 "$BIN" convert "$DATA/gc/two_panels.json" -o "$TMP/godet_skirt.json" --godet-skirt
+  expect_output convert-godet-skirt "6 panels, 10 stitches (4 godet inserts added)"
+  check convert-godet-skirt-curved 0 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/godet_skirt0.json" --godet-skirt
+  expect_output convert-godet-skirt-curved "(0 godet inserts added)"
+  check convert-godet-skirt-and-godets 108 "$BIN" convert "$DATA/gc/two_panels.json" -o "$TMP/gsg.json" --godet-skirt --godets
+  expect_absent convert-godet-skirt-and-godets "$TMP/gsg.json"
   check convert-godets-and-tiers 108 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/gt.json" --godets --tiers
   expect_absent convert-godets-and-tiers "$TMP/gt.json"
   # The pattern as `eval stitches --anonymise 3` scores it: shuffled, renamed, stitches kept.
@@ -261,6 +268,14 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   predict_unchanged predict-no-collar-ungather --no-collar-ungather "without collars"
   predict_unchanged predict-no-alike-centres --no-alike-centres "without alike collar or bodice halves"
   predict_unchanged predict-no-chained-tubes --no-chained-tubes "without copies of copies"
+  predict_unchanged predict-no-insert-unsewn --no-insert-unsewn "without unsewn panels"
+  predict_unchanged predict-no-cut-slots --no-cut-slots "without identical panels"
+  # A four-panel skirt: the networks sew its front to its back like a two-panel skirt and leave
+  # the narrow side panels unsewn; they are let into the two side seams (reconstruct/insert.h).
+  check predict-skirt4 0 "$BIN" predict "$DATA/skirts/skirt4_2021.json" -o "$TMP/skirt4.json" -j 1
+  expect_output predict-skirt4 "4 seams"
+  check predict-skirt4-no-insert 0 "$BIN" predict "$DATA/skirts/skirt4_2021.json" -o "$TMP/skirt4_off.json" -j 1 --no-insert-unsewn
+  expect_output predict-skirt4-no-insert "2 seams"
   check predict-no-short-edges 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nse.json" --no-short-edges -j 1
   [ -s "$TMP/pred_nse.json" ] && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-short-edges: no output"; }

@@ -137,6 +137,68 @@ TEST(AddTiers, NeedsBothSidesOfEveryHemSewn) {
   EXPECT_EQ(t.pattern.stitches.size(), 1u);
 }
 
+TEST(AddGodetSkirt, FillsTheHemsWithCutsAndSewsOneInsertPieceIntoEach) {
+  const Pattern p = skirt();
+  GodetSkirtOptions o;
+  o.min_inserts = o.max_inserts = 2;
+  o.min_width_cm = o.max_width_cm = 20;
+  o.min_depth_cm = o.max_depth_cm = 20;
+  o.max_gap_cm = 4;
+  o.seed = 3;
+  const StyledPattern g = add_godet_skirt(p, o);
+  ASSERT_EQ(g.added, 4);
+  ASSERT_EQ(g.pattern.panels.size(), 6u);
+  ASSERT_EQ(g.pattern.stitches.size(), 10u);
+  // Every insert the same piece: GarmentCode's (0, 0) → (10, 20) → (20, 0), clockwise.
+  const Panel& first = g.pattern.panels[2];
+  for (size_t i = 2; i < 6; ++i) {
+    const Panel& ins = g.pattern.panels[i];
+    ASSERT_EQ(ins.vertices.size(), 3u);
+    EXPECT_LT(ins.signed_area(), 0.0);
+    for (size_t v = 0; v < 3; ++v)
+      EXPECT_LT(((ins.vertices[v] - ins.vertices[0]) - (first.vertices[v] - first.vertices[0])).norm(), 1e-9);
+  }
+  EXPECT_LT((first.vertices[1] - first.vertices[0] - Vec2(10, 20)).norm(), 1e-9);
+  // The cuts fill the hem: two cuts (L − 2 gap) / 2 wide, gaps of at most 4 cm between them.
+  const Panel& front = g.pattern.panels[0];
+  ASSERT_EQ(front.edges.size(), 10u);  // piece, cut, cut, piece, cut, cut, piece, then the rest
+  for (int k : {1, 4}) {
+    const double width = (front.edges[static_cast<size_t>(k + 1)].curve.end() - front.edges[static_cast<size_t>(k)].curve.start()).norm();
+    EXPECT_GE(width, 21.0 - 1e-9);
+    EXPECT_LE(width, 25.0);
+  }
+  for (size_t i = 2; i < g.pattern.stitches.size(); ++i) {
+    const Stitch& st = g.pattern.stitches[i];
+    EXPECT_NEAR(edge_length(g.pattern, st.a), edge_length(g.pattern, st.b), 1e-9) << "stitch " << i;
+    EXPECT_NEAR(edge_length(g.pattern, st.b), std::hypot(10.0, 20.0), 1e-9);
+    // Hem end meets hem end: start meets start exactly where both sides run the same way up.
+    const Curve &ca = edge_curve(g.pattern, st.a), &cb = edge_curve(g.pattern, st.b);
+    EXPECT_EQ(st.right_wrong, (ca.start().y() < ca.end().y()) == (cb.start().y() < cb.end().y())) << "stitch " << i;
+  }
+  for (const Panel& panel : g.pattern.panels) EXPECT_NO_THROW(validate_panel(panel));
+  EXPECT_NO_THROW(seams_from_stitches(g.pattern, make_boundaries(g.pattern)));
+}
+
+TEST(AddGodetSkirt, OnlyStraightLevelHemsWithoutSlits) {
+  // A curved hem (a circle skirt's): no GodetSkirt base.
+  Pattern curved = skirt();
+  Edge& hem = curved.panels[0].edges[0];
+  hem.curve = Curve::quadratic(hem.curve.start(), {25, -8}, hem.curve.end());
+  EXPECT_EQ(add_godet_skirt(curved).added, 0);
+  // A slit: the front's right side unsewn for its lowest 10 cm.
+  Pattern slit = skirt();
+  slit.panels[0] = testing_patterns::polygon("skirt_front", {{0, 0}, {50, 0}, {50, 10}, {50, 60}, {0, 60}});
+  slit.stitches = {{EdgeRef{0, 2}, EdgeRef{1, 2}, false}, {EdgeRef{0, 4}, EdgeRef{1, 0}, false}};
+  const StyledPattern g = add_godet_skirt(slit);
+  EXPECT_EQ(g.added, 0);
+  EXPECT_EQ(g.pattern.panels.size(), 2u);
+  // No skirt at all.
+  Pattern torso = skirt();
+  torso.panels[0].name = "left_ftorso";
+  torso.panels[1].name = "right_ftorso";
+  EXPECT_EQ(add_godet_skirt(torso).added, 0);
+}
+
 TEST(AddStyle, IsTheBuilderWithDefaultOptionsAndTheSeed) {
   const Pattern p = skirt();
   GodetOptions go;
@@ -145,6 +207,10 @@ TEST(AddStyle, IsTheBuilderWithDefaultOptionsAndTheSeed) {
   TierOptions to;
   to.seed = 11;
   EXPECT_EQ(add_style(p, Style::kTiers, 11).pattern.panels.back().vertices, add_tiers(p, to).pattern.panels.back().vertices);
+  GodetSkirtOptions gs;
+  gs.seed = 11;
+  EXPECT_EQ(add_style(p, Style::kGodetSkirt, 11).pattern.panels.back().vertices,
+            add_godet_skirt(p, gs).pattern.panels.back().vertices);
 }
 
 }  // namespace

@@ -500,6 +500,40 @@ TEST(AssignInterchangeable, CopiesShareOutThePartnersSeparateStretches) {
   EXPECT_TRUE(has_pair(plain, 0, 1) != has_pair(plain, 0, 2));
 }
 
+TEST(AssignInterchangeable, CutsSideBySideAreSplitAtTheirCorners) {
+  // GarmentCode's GodetSkirt fills a hem with V cuts side by side: panel 0's corners 5, 10, 15
+  // and 16, 21, 26 are two cuts with sides of 5 cm, and the maps light the samples 5–26 as one
+  // run for both equal inserts (panels 1 and 2, each 10 cm sewn).
+  const std::vector<int> group = {0, 1, 1};
+  auto claims = [] {
+    std::vector<float> hem(40, 0.0f);
+    for (int i = 5; i <= 26; ++i) hem[static_cast<size_t>(i)] = 0.8f;
+    std::vector<PairEvidence> ev;
+    for (int c = 1; c <= 2; ++c) ev.push_back({0, c, reading(hem), reading(std::vector<float>(10, 0.9f)), 0.8});
+    return ev;
+  };
+  const std::vector<std::vector<double>> corners = {{0, 5, 10, 15, 16, 21, 26, 33}, {}, {}};
+  auto ev = claims();
+  EXPECT_EQ(assign_interchangeable(ev, group, 0.2, {}, 0, 0.5, {}, false, true, false, &corners), 0);
+  ASSERT_EQ(ev.size(), 2u);  // one insert per cut
+  std::vector<int> owner(40, -1);
+  for (const PairEvidence& e : ev)
+    for (size_t i = 0; i < 40; ++i)
+      if (e.a.prob[i] >= 0.2f) {
+        EXPECT_EQ(owner[i], -1) << "sample " << i << " given twice";
+        owner[i] = e.panel_b;
+      }
+  EXPECT_NE(owner[5], -1);
+  EXPECT_EQ(owner[15], owner[5]);  // the first cut, corner to corner
+  EXPECT_NE(owner[16], -1);
+  EXPECT_EQ(owner[26], owner[16]);
+  EXPECT_NE(owner[5], owner[16]);
+  // Without the corners the run is no slot: one insert keeps it all.
+  auto plain = claims();
+  EXPECT_EQ(assign_interchangeable(plain, group, 0.2, {}, 0, 0.5, {}, false, true, false), 1);
+  EXPECT_EQ(plain.size(), 1u);
+}
+
 TEST(FrontBackByLoopDirection, MergesFrontAndBackIntoTheLabelTheLoopNames) {
   namespace tp = testing_patterns;
   Pattern p;

@@ -42,6 +42,23 @@ struct GodetOptions {
   uint64_t seed = 1;
 };
 
+/// GarmentCode's own GodetSkirt (assets/garment_programs, `GodetSkirt.inserts`), as it builds
+/// them: every insert of a garment one upright isosceles triangle (base `width`, height `depth`),
+/// the same piece for every cut; the hem filled with n cuts each (L − n·gap)/n wide, gap/2 at its
+/// ends and gap between cuts, each cut a V whose sides are as long as the insert's; no slits.
+struct GodetSkirtOptions {
+  int min_inserts = 2;  ///< inserts per skirt panel, uniform in [min, max]
+  int max_inserts = 4;
+  double min_width_cm = 15.0;  ///< insert base width, uniform
+  double max_width_cm = 40.0;
+  double min_depth_cm = 15.0;  ///< insert height, uniform
+  double max_depth_cm = 35.0;
+  double max_gap_cm = 6.0;     ///< space between cuts, uniform in [0, max], at least 0.5
+  /// A hem whose chord turns more than this from the horizontal is no GodetSkirt base (degrees).
+  double max_hem_tilt_deg = 10.0;
+  uint64_t seed = 1;
+};
+
 struct StyledPattern {
   Pattern pattern;
   int added = 0;  ///< panels added (inserts or tier pieces); 0: nothing eligible, pattern unchanged
@@ -53,6 +70,14 @@ struct StyledPattern {
 /// sides (GarmentCode's default stitch), its base is hem. Stitches of the cut panels are
 /// renumbered.
 StyledPattern add_godets(const Pattern& pattern, const GodetOptions& options = {});
+
+/// add_godets as GarmentCode's GodetSkirt does it (GodetSkirtOptions): only garments whose skirt
+/// panels all have a straight hem within max_hem_tilt_deg of horizontal and no slit (no other
+/// unsewn edge in the lower half of the panel), as for GarmentCode's two bases (Skirt2 and
+/// PencilSkirt, their slits removed); otherwise the pattern is returned unchanged (added = 0).
+/// The inserts (`godet_<panel>_<i>`, its two sides sewn to the cut's) are exact copies of each
+/// other.
+StyledPattern add_godet_skirt(const Pattern& pattern, const GodetSkirtOptions& options = {});
 
 struct TierOptions {
   int min_tiers = 1;  ///< tiers below each skirt panel, uniform in [min, max]
@@ -75,10 +100,10 @@ struct TierOptions {
 /// `<panel>_tier<k>` and take their panel's placement and loop direction.
 StyledPattern add_tiers(const Pattern& pattern, const TierOptions& options = {});
 
-enum class Style { kGodets, kTiers };
+enum class Style { kGodets, kTiers, kGodetSkirt };
 
-/// add_godets or add_tiers with their default options and this seed: the one way `dataset build`
-/// and `convert` apply a style.
+/// add_godets, add_tiers or add_godet_skirt with their default options and this seed: the one way
+/// `dataset build` and `convert` apply a style.
 StyledPattern add_style(const Pattern& pattern, Style style, uint64_t seed);
 
 }  // namespace seamnet

@@ -30,6 +30,7 @@
 #include "seamnet/raster/garment_input.h"
 #include "seamnet/reconstruct/corners.h"
 #include "seamnet/reconstruct/directions.h"
+#include "seamnet/reconstruct/insert.h"
 #include "seamnet/reconstruct/reconstruct.h"
 #include "seamnet/reconstruct/ring_tails.h"
 #include "seamnet/reconstruct/symmetry.h"
@@ -302,6 +303,11 @@ struct PredictorOptions {
   /// shared out one per stretch instead of one per partner; copies spread so are not given to a
   /// later partner once taken (assign_interchangeable's `copy_slots_apart`).
   bool copy_slots_apart = true;
+  /// With copy_slots_apart: a partner's run lit across several copies' lengths (V cuts side by
+  /// side filling a hem, as GarmentCode's GodetSkirt cuts them) is split into its V cuts — three
+  /// corners whose two stretches are equal and together one copy long — one slot each
+  /// (assign_interchangeable's `corners`; docs/RESULTS.md "Session 31").
+  bool cut_slots = true;
   /// Seam sides that stop a few cm short of a corner, or run a few cm past one, where the other side
   /// ends at a corner are moved onto it when that brings the two lengths together
   /// (extend_to_corners, reconstruct/corners.h). gcd val, anonymised: point F1 0.8395 → 0.8418, up
@@ -323,6 +329,11 @@ struct PredictorOptions {
   /// collar's two back halves at the centre back.
   bool alike_centres = true;
   AlikeCentreOptions alike_centre_options;
+  /// A panel left with no seam let into a seam between two others whose sides it matches in
+  /// length, one on each side of its box (insert_unsewn_panels, reconstruct/insert.h): the side
+  /// panels of a four-panel skirt that both networks read as a two-panel one.
+  bool insert_unsewn = true;
+  InsertOptions insert_options;
   CornerExtensionOptions corner_extension;
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
   /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass, a
@@ -595,7 +606,11 @@ int exchange_collar_partners(std::vector<PairEvidence>& evidence, const std::vec
 /// the copy's outline — two equal godet inserts
 /// and the two V cuts of one hem — q is served first and keeps one free copy per run, each pair's
 /// reading of q cleared outside its run; a copy spread so is not given to a later partner that
-/// finds every copy taken (that partner keeps none).
+/// finds every copy taken (that partner keeps none). With `corners` (per panel, its corners'
+/// stored-loop positions), a run of q at least 1.5 copies long is replaced by the V cuts inside
+/// it, when there are two or more: three consecutive corners whose two stretches are equal to
+/// 10 % and together a copy's lit length to 30 % (GarmentCode's GodetSkirt fills a hem with cuts
+/// side by side, and the maps light them as one run).
 /// `chained_tubes`: partners that are copies of each other (one group) are linked only as a tube
 /// kept already, never by their stage-1 probability (which is alike for every pair of copies), and
 /// a tube whose two copies are sewn to the two halves of such a tube is raised as above without a
@@ -604,7 +619,8 @@ int exchange_collar_partners(std::vector<PairEvidence>& evidence, const std::vec
 int assign_interchangeable(std::vector<PairEvidence>& evidence, const std::vector<int>& group, double threshold,
                            const std::vector<std::vector<double>>& connectivity = {}, int max_members = 0,
                            double link_probability = 0.5, const std::vector<bool>& clockwise = {},
-                           bool raise_tubes = false, bool copy_slots_apart = false, bool chained_tubes = false);
+                           bool raise_tubes = false, bool copy_slots_apart = false, bool chained_tubes = false,
+                           const std::vector<std::vector<double>>* corners = nullptr);
 
 /// Per pair (a < b) made a candidate as a twin's pair: the candidate pairs (a < b) that made it.
 using TwinSources = std::map<std::pair<int, int>, std::vector<std::pair<int, int>>>;
