@@ -58,6 +58,16 @@ Panel new_piece(const Panel& like, std::string name, const std::vector<Curve>& l
   return p;
 }
 
+// The edges of panel `index` that a stitch names.
+std::set<int> sewn_edges(const Pattern& pattern, int index) {
+  std::set<int> sewn;
+  for (const Stitch& s : pattern.stitches) {
+    if (s.a.panel == index) sewn.insert(s.a.edge);
+    if (s.b.panel == index) sewn.insert(s.b.edge);
+  }
+  return sewn;
+}
+
 // Appends to `chain` the hem piece ending at s, then a V cut s → apex → e, its three vertices
 // added to the panel; returns the vertex at e (where the next piece starts).
 int append_cut(Panel& panel, std::vector<Edge>& chain, Edge piece, const Vec2& s, const Vec2& apex, const Vec2& e) {
@@ -84,11 +94,7 @@ int append_cut(Panel& panel, std::vector<Edge>& chain, Edge piece, const Vec2& s
 std::optional<int> skirt_hem(const Pattern& pattern, int index) {
   if (!is_skirt(pattern, index)) return std::nullopt;
   const Panel& panel = pattern.panels.at(static_cast<size_t>(index));
-  std::set<int> sewn;
-  for (const Stitch& s : pattern.stitches) {
-    if (s.a.panel == index) sewn.insert(s.a.edge);
-    if (s.b.panel == index) sewn.insert(s.b.edge);
-  }
+  const std::set<int> sewn = sewn_edges(pattern, index);
   const auto [lo, hi] = panel.bbox();
   const double limit = lo.y() + 0.25 * (hi.y() - lo.y());
   std::optional<int> best;
@@ -214,11 +220,7 @@ StyledPattern add_godet_skirt(const Pattern& pattern, const GodetSkirtOptions& o
     const Vec2 chord = c.end() - c.start();
     if (c.kind() != CurveKind::kLine || std::abs(chord.y()) > std::tan(o.max_hem_tilt_deg * 3.14159265358979323846 / 180.0) * std::abs(chord.x()))
       return out;
-    std::set<int> sewn;
-    for (const Stitch& st : pattern.stitches) {
-      if (st.a.panel == w) sewn.insert(st.a.edge);
-      if (st.b.panel == w) sewn.insert(st.b.edge);
-    }
+    const std::set<int> sewn = sewn_edges(pattern, w);
     const auto [lo, hi] = panel.bbox();
     for (int k = 0; k < static_cast<int>(panel.edges.size()); ++k)
       if (k != *hem && !sewn.count(k) && panel.edges[static_cast<size_t>(k)].curve.length() >= 2.0 &&

@@ -55,16 +55,19 @@ int insert_unsewn_panels(std::vector<Seam>& seams, const std::vector<Boundary>& 
                          const InsertOptions& o) {
   const size_t n = boundaries.size();
   if (corners.size() != n || eligible.size() != n) return 0;
-  std::vector<double> area(n);
-  for (size_t i = 0; i < n; ++i) area[i] = area_of(boundaries[i]);
-  auto copies = [&](size_t i, size_t j) {
-    return near(boundaries[i].length(), boundaries[j].length(), o.tolerance) && near(area[i], area[j], o.tolerance);
-  };
   std::vector<bool> sewn(n, false);
   for (const Seam& s : seams) {
     if (s.panel_a >= 0 && static_cast<size_t>(s.panel_a) < n) sewn[static_cast<size_t>(s.panel_a)] = true;
     if (s.panel_b >= 0 && static_cast<size_t>(s.panel_b) < n) sewn[static_cast<size_t>(s.panel_b)] = true;
   }
+  size_t loose = 0;  // unsewn eligible panels: nothing to do for fewer than two (almost every garment)
+  for (size_t i = 0; i < n; ++i) loose += !sewn[i] && eligible[i];
+  if (loose < 2) return 0;
+  std::vector<double> area(n);
+  for (size_t i = 0; i < n; ++i) area[i] = area_of(boundaries[i]);
+  auto copies = [&](size_t i, size_t j) {
+    return near(boundaries[i].length(), boundaries[j].length(), o.tolerance) && near(area[i], area[j], o.tolerance);
+  };
   // X's stretches between consecutive corners, with the side of its box they lie on.
   struct Stretch {
     BoundaryInterval iv;
