@@ -32,6 +32,7 @@ struct ConvertArgs {
   bool godets = false;
   bool godet_skirt = false;
   bool tiers = false;
+  bool levels = false;
   uint64_t seed = 1;
   int64_t anonymise = -1;
   bool merge_splits = false;
@@ -65,8 +66,11 @@ void run_convert(const ConvertArgs& a) {
     pattern = std::move(stitched);
   }
   int styled = -1;
-  if (a.godets || a.godet_skirt || a.tiers) {
-    const Style style = a.godets ? Style::kGodets : a.godet_skirt ? Style::kGodetSkirt : Style::kTiers;
+  if (a.godets || a.godet_skirt || a.tiers || a.levels) {
+    const Style style = a.godets        ? Style::kGodets
+                        : a.godet_skirt ? Style::kGodetSkirt
+                        : a.tiers       ? Style::kTiers
+                                        : Style::kLevels;
     StyledPattern st = add_style(pattern, style, a.seed);
     styled = st.added;
     st.pattern.warnings = pattern.warnings;
@@ -123,7 +127,13 @@ void register_convert(CLI::App& app) {
                 "Sew one or two tiers under the skirts' hems, as `dataset build --tiers` does for training")
       ->excludes("--godets")
       ->excludes("--godet-skirt");
-  cmd->add_option("--seed", args->seed, "With --cut, --godets, --godet-skirt, --tiers: which panels, and where")->capture_default_str();
+  cmd->add_flag("--levels", args->levels,
+                "Sew 1-5 levels under the skirts' hems as GarmentCode's SkirtLevels does: each gathered onto the one "
+                "above by one ruffle in [1, 1.7], all of one depth, as `dataset build --levels` does for training")
+      ->excludes("--godets")
+      ->excludes("--godet-skirt")
+      ->excludes("--tiers");
+  cmd->add_option("--seed", args->seed, "With --cut, --godets, --godet-skirt, --tiers, --levels: which panels, and where")->capture_default_str();
   cmd->add_option("--anonymise", args->anonymise,
                   "Write the pattern as `eval stitches --anonymise SEED` scores this file: panels shuffled, named "
                   "panel_0, panel_1, …, labels and placement removed (stitches kept)")

@@ -35,6 +35,8 @@ struct BuildArgs {
   double cut_probability = 0;
   double godet_probability = 0;
   double tier_probability = 0;
+  double godet_skirt_probability = 0;
+  double levels_probability = 0;
   raster::GarmentInputOptions options;
   bool quiet = false;
 };
@@ -79,6 +81,8 @@ void run_build(const BuildArgs& a) {
   o.cut_probability = a.cut_probability;
   o.godet_probability = a.godet_probability;
   o.tier_probability = a.tier_probability;
+  o.godet_skirt_probability = a.godet_skirt_probability;
+  o.levels_probability = a.levels_probability;
   const auto t0 = std::chrono::steady_clock::now();
   if (!a.quiet) {
     o.progress = [t0](size_t done, size_t total) {
@@ -98,6 +102,8 @@ void run_build(const BuildArgs& a) {
   if (sum.cut) std::cout << " (" << sum.cut << " cut copies)";
   if (sum.godets) std::cout << " (" << sum.godets << " copies with godets)";
   if (sum.tiers) std::cout << " (" << sum.tiers << " copies with tiers)";
+  if (sum.godet_skirts) std::cout << " (" << sum.godet_skirts << " GodetSkirt copies)";
+  if (sum.levels) std::cout << " (" << sum.levels << " SkirtLevels copies)";
   std::cout << ", panels " << sum.panels << ", pairs " << sum.pairs
             << ", GT seam pairs " << sum.seam_pairs << ", failed " << sum.failures.size();
   if (sum.skipped) std::cout << ", not in split " << sum.skipped;
@@ -164,6 +170,14 @@ void register_dataset(CLI::App& app) {
   build->add_option("--tiers", b->tier_probability,
                     "Also, with this probability, a copy of every training garment with skirts with tiers sewn "
                     "under the hems, gathered or not (a construction the corpus lacks)")
+      ->check(CLI::Range(0.0, 1.0));
+  build->add_option("--godet-skirt", b->godet_skirt_probability,
+                    "Also, with this probability, a copy of every training garment whose skirts have straight level "
+                    "hems and no slit, with godets as GarmentCode's GodetSkirt builds them")
+      ->check(CLI::Range(0.0, 1.0));
+  build->add_option("--levels", b->levels_probability,
+                    "Also, with this probability, a copy of every training garment with skirts with 1-5 gathered "
+                    "levels as GarmentCode's SkirtLevels builds them")
       ->check(CLI::Range(0.0, 1.0));
   add_raster_options(build, b->options);
   build->add_flag("-q,--quiet", b->quiet, "No progress bar or summary");

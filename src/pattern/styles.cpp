@@ -301,14 +301,16 @@ StyledPattern add_godet_skirt(const Pattern& pattern, const GodetSkirtOptions& o
 
 StyledPattern add_tiers(const Pattern& pattern, const TierOptions& o) {
   SEAMNET_CHECK(o.min_tiers >= 1 && o.max_tiers >= o.min_tiers, "tiers: counts must satisfy 1 ≤ min ≤ max");
+  SEAMNET_CHECK(o.min_ruffle >= 1.0 && o.max_ruffle >= o.min_ruffle, "tiers: ruffles must satisfy 1 ≤ min ≤ max");
   StyledPattern out;
   out.pattern = pattern;
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double count_u = unit(rng), gather_u = unit(rng), ruffle_u = unit(rng), depth_u = unit(rng), flare_u = unit(rng);
   const int tiers = std::min(o.max_tiers, o.min_tiers + static_cast<int>(count_u * (o.max_tiers - o.min_tiers + 1)));
-  const double ruffle = gather_u < o.gather_probability ? 1.1 + ruffle_u * (o.max_ruffle - 1.1) : 1.0;
-  const double depth = o.min_depth_cm + depth_u * (o.max_depth_cm - o.min_depth_cm);
+  const double ruffle = gather_u < o.gather_probability ? o.min_ruffle + ruffle_u * (o.max_ruffle - o.min_ruffle) : 1.0;
+  double depth = o.min_depth_cm + depth_u * (o.max_depth_cm - o.min_depth_cm);
+  if (o.depth_is_total) depth = std::max(5.0, depth / tiers);
   const double flare = flare_u * o.max_flare;
 
   // Rows: the skirt panels with a hem; corners: (row, 0) at the hem's start, (row, 1) at its end.
@@ -404,7 +406,22 @@ StyledPattern add_tiers(const Pattern& pattern, const TierOptions& o) {
   return out;
 }
 
+TierOptions skirt_levels_options(uint64_t seed) {
+  TierOptions o;
+  o.min_tiers = 1;
+  o.max_tiers = 5;
+  o.gather_probability = 1.0;
+  o.min_ruffle = 1.0;
+  o.max_ruffle = 1.7;
+  o.min_depth_cm = 15.0;
+  o.max_depth_cm = 60.0;
+  o.depth_is_total = true;
+  o.seed = seed;
+  return o;
+}
+
 StyledPattern add_style(const Pattern& pattern, Style style, uint64_t seed) {
+  if (style == Style::kLevels) return add_tiers(pattern, skirt_levels_options(seed));
   if (style == Style::kGodets) {
     GodetOptions o;
     o.seed = seed;

@@ -650,17 +650,20 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
   SEAMNET_CHECK(options.cut_probability >= 0 && options.cut_probability <= 1, "cut probability must lie in [0, 1]");
   SEAMNET_CHECK(options.godet_probability >= 0 && options.godet_probability <= 1, "godet probability must lie in [0, 1]");
   SEAMNET_CHECK(options.tier_probability >= 0 && options.tier_probability <= 1, "tier probability must lie in [0, 1]");
+  SEAMNET_CHECK(options.godet_skirt_probability >= 0 && options.godet_skirt_probability <= 1,
+                "godet skirt probability must lie in [0, 1]");
+  SEAMNET_CHECK(options.levels_probability >= 0 && options.levels_probability <= 1, "levels probability must lie in [0, 1]");
   SEAMNET_CHECK(options.augment_copies >= 0, "augmented copy count must be ≥ 0");
   SEAMNET_CHECK(options.augment_copies == 0 || options.input.augment.any(),
                 "augmented copies requested but no augmentation is switched on");
   std::filesystem::create_directories(out_dir);
   DatasetBuildSummary sum;
 
-  constexpr int kJoined = -1, kCut = -2, kGodets = -3, kTiers = -4;
+  constexpr int kJoined = -1, kCut = -2, kGodets = -3, kTiers = -4, kGodetSkirt = -5, kLevels = -6;
   struct Job {
     const CorpusEntry* entry;
     int file;
-    int copy;  // 0: the garment itself; k ≥ 1: augmented copy k; kJoined, kCut, kGodets, kTiers: styled copies
+    int copy;  // 0: the garment itself; k ≥ 1: augmented copy k; kJoined, kCut, kGodets, kTiers, kGodetSkirt, kLevels: styled copies
   };
   std::vector<std::string> names;
   std::vector<Job> jobs;
@@ -670,6 +673,8 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
     if (options.cut_probability > 0) jobs.push_back({&e, 0, kCut});
     if (options.godet_probability > 0) jobs.push_back({&e, 0, kGodets});
     if (options.tier_probability > 0) jobs.push_back({&e, 0, kTiers});
+    if (options.godet_skirt_probability > 0) jobs.push_back({&e, 0, kGodetSkirt});
+    if (options.levels_probability > 0) jobs.push_back({&e, 0, kLevels});
   };
   if (split) {
     names = {"train", "val"};
@@ -702,7 +707,8 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
   struct Result {
     std::string bytes, error;
     size_t panels = 0, pairs = 0, seam_pairs = 0;
-    bool joined = false, cut = false, godets = false, tiers = false;
+    bool joined = false, cut = false;
+    int style = 0;  // the styled copy's kind (kGodets …), 0: none
   };
   auto run = [&](const Job& job, Result& res) {
     try {
@@ -738,18 +744,28 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
         given = true;
         id += "#cut";
         res.cut = true;
-      } else if (job.copy == kGodets || job.copy == kTiers) {
-        const bool godets = job.copy == kGodets;
-        std::mt19937_64 coin(mix_seed(garment_seed, godets ? 3 : 4));
-        if (std::uniform_real_distribution<double>(0.0, 1.0)(coin) >=
-            (godets ? options.godet_probability : options.tier_probability))
-          return;
-        StyledPattern styled =
-            add_style(p, godets ? Style::kGodets : Style::kTiers, mix_seed(garment_seed, godets ? 5 : 6));
+      } else if (job.copy <= kGodets && job.copy >= kLevels) {
+        // Each kind its own coin and style seed (godets and tiers as in session 23), so a garment's
+        // copy of one kind is the same whichever other kinds are switched on.
+        struct Kind {
+          int copy;
+          Style style;
+          double probability;
+          const char* suffix;
+          uint64_t coin, seed;
+        };
+        const Kind kinds[] = {{kGodets, Style::kGodets, options.godet_probability, "#godets", 3, 5},
+                              {kTiers, Style::kTiers, options.tier_probability, "#tiers", 4, 6},
+                              {kGodetSkirt, Style::kGodetSkirt, options.godet_skirt_probability, "#godetskirt", 7, 9},
+                              {kLevels, Style::kLevels, options.levels_probability, "#levels", 8, 10}};
+        const Kind& k = *std::find_if(std::begin(kinds), std::end(kinds), [&](const Kind& x) { return x.copy == job.copy; });
+        std::mt19937_64 coin(mix_seed(garment_seed, k.coin));
+        if (std::uniform_real_distribution<double>(0.0, 1.0)(coin) >= k.probability) return;
+        StyledPattern styled = add_style(p, k.style, mix_seed(garment_seed, k.seed));
         if (styled.added == 0) return;  // no skirt to change: no copy
         p = std::move(styled.pattern);
-        id += godets ? "#godets" : "#tiers";
-        (godets ? res.godets : res.tiers) = true;
+        id += k.suffix;
+        res.style = job.copy;
       }
       const GarmentInput g = given ? build_garment_input(p, seams, o) : build_garment_input(p, o);
       CachedGarment c = encode_garment(g, id, job.entry->type);
@@ -786,8 +802,10 @@ DatasetBuildSummary build_dataset(const std::vector<CorpusEntry>& entries, const
       if (r.bytes.empty()) continue;  // a joined or cut copy with nothing to join or cut
       if (r.joined) ++sum.joined;
       if (r.cut) ++sum.cut;
-      if (r.godets) ++sum.godets;
-      if (r.tiers) ++sum.tiers;
+      if (r.style == kGodets) ++sum.godets;
+      if (r.style == kTiers) ++sum.tiers;
+      if (r.style == kGodetSkirt) ++sum.godet_skirts;
+      if (r.style == kLevels) ++sum.levels;
       writers[jobs[i].file]->append(r.bytes);
       ++sum.patterns;
       sum.panels += r.panels;

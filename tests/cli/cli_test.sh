@@ -105,6 +105,11 @@ if has_command convert; then
   expect_output convert-godet-skirt-curved "(0 godet inserts added)"
   check convert-godet-skirt-and-godets 108 "$BIN" convert "$DATA/gc/two_panels.json" -o "$TMP/gsg.json" --godet-skirt --godets
   expect_absent convert-godet-skirt-and-godets "$TMP/gsg.json"
+  # GarmentCode's SkirtLevels: 1-5 levels of one depth, each gathered onto the one above.
+  check convert-levels 0 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/levels.json" --levels --seed 2
+  expect_output convert-levels "tier pieces added)"
+  check convert-levels-and-tiers 108 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/lt.json" --levels --tiers
+  expect_absent convert-levels-and-tiers "$TMP/lt.json"
   check convert-godets-and-tiers 108 "$BIN" convert "$DATA/raster/skirt_dart.json" -o "$TMP/gt.json" --godets --tiers
   expect_absent convert-godets-and-tiers "$TMP/gt.json"
   # The pattern as `eval stitches --anonymise 3` scores it: shuffled, renamed, stitches kept.
@@ -145,6 +150,12 @@ if has_command train; then
   # --joined adds nothing here (no halves sewn along a straight edge in the tiny corpus).
   check dataset-tiny-joined 0 "$BIN" dataset build --in "$DATA/raster/corpus" --out "$TMP/tiny_joined" --res 32 --samples 32 --split "$TMP/split.json" --joined
   expect_output dataset-tiny-joined "train.snc: 1 garments"
+  # Styled training copies: tiny_a's skirt takes godets, tiers and levels (its hem is no GodetSkirt base).
+  check dataset-tiny-styles 0 "$BIN" dataset build --in "$DATA/raster/corpus" --out "$TMP/tiny_styles" --res 32 --samples 32 \
+    --split "$TMP/split.json" --godets 1 --tiers 1 --godet-skirt 1 --levels 1
+  expect_output dataset-tiny-styles "(1 copies with godets) (1 copies with tiers) (1 SkirtLevels copies)"
+  expect_output dataset-tiny-styles "train.snc: 4 garments"
+  check dataset-levels-range 105 "$BIN" dataset build --in "$DATA/raster/corpus" --out "$TMP/tiny_bad" --levels 1.5 -q
   check train-tiny 0 "$BIN" train topology --cache "$TMP/tiny" --out "$TMP/t.pt" --epochs 1 --width-mult 0.25 --depth-mult 0.25 --hidden-dim 16 --head-dim 4 -j 1 -q
   expect_output train-tiny "LA(%)"
   check eval-topology 0 "$BIN" eval topology --cache "$TMP/tiny" --model "$TMP/t.pt" --json "$TMP/t.json" -j 1 \

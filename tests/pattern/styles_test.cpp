@@ -137,6 +137,39 @@ TEST(AddTiers, NeedsBothSidesOfEveryHemSewn) {
   EXPECT_EQ(t.pattern.stitches.size(), 1u);
 }
 
+TEST(AddTiers, SkirtLevelsShareOneDepthAndGatherEveryLevelByOneRuffle) {
+  const Pattern p = skirt();
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    TierOptions o = skirt_levels_options(seed);
+    const StyledPattern t = add_tiers(p, o);
+    ASSERT_GE(t.added, 2) << "seed " << seed;
+    ASSERT_LE(t.added, 10) << "seed " << seed;
+    ASSERT_EQ(t.added % 2, 0);
+    const int levels = t.added / 2;
+    // Tier k of the front is panel 2 + 2k; its top (edge 0) is sewn to the hem above.
+    double ruffle = 0, depth = 0;
+    for (int k = 0; k < levels; ++k) {
+      const Panel& tier = t.pattern.panels[static_cast<size_t>(2 + 2 * k)];
+      const Panel& above = t.pattern.panels[static_cast<size_t>(k == 0 ? 0 : 2 * k)];
+      const double hem_above = k == 0 ? 50.0 : above.edges[2].curve.length();
+      const double r = tier.edges[0].curve.length() / hem_above;
+      const double d = tier.edges[1].curve.length();
+      if (k == 0) {
+        ruffle = r;
+        depth = d;
+        EXPECT_GE(ruffle, 1.0);
+        EXPECT_LE(ruffle, 1.7);
+        EXPECT_GE(depth, 5.0 - 1e-9);
+        EXPECT_LE(depth, 60.0 / levels + 1e-9 + 5.0);
+      }
+      EXPECT_NEAR(r, ruffle, 1e-9) << "seed " << seed << " level " << k;
+      EXPECT_GE(d, depth - 1e-9);          // straight sides: at least the depth, a little more where they flare
+      EXPECT_LE(d, 1.04 * depth + 1e-9) << "seed " << seed << " level " << k;
+    }
+    EXPECT_NO_THROW(seams_from_stitches(t.pattern, make_boundaries(t.pattern)));
+  }
+}
+
 TEST(AddGodetSkirt, FillsTheHemsWithCutsAndSewsOneInsertPieceIntoEach) {
   const Pattern p = skirt();
   GodetSkirtOptions o;
@@ -211,6 +244,8 @@ TEST(AddStyle, IsTheBuilderWithDefaultOptionsAndTheSeed) {
   gs.seed = 11;
   EXPECT_EQ(add_style(p, Style::kGodetSkirt, 11).pattern.panels.back().vertices,
             add_godet_skirt(p, gs).pattern.panels.back().vertices);
+  EXPECT_EQ(add_style(p, Style::kLevels, 11).pattern.panels.back().vertices,
+            add_tiers(p, skirt_levels_options(11)).pattern.panels.back().vertices);
 }
 
 }  // namespace

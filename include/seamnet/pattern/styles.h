@@ -85,9 +85,13 @@ struct TierOptions {
   /// Chance that the tiers are gathered; a gathered tier's top is ruffle times the hem above,
   /// ruffle uniform in [1.1, max_ruffle]; otherwise 1.
   double gather_probability = 0.5;
+  double min_ruffle = 1.1;
   double max_ruffle = 1.7;
   double min_depth_cm = 15.0;  ///< tier depth, uniform in [min, max]
   double max_depth_cm = 35.0;
+  /// The depth drawn is that of all tiers together, shared equally (at least 5 cm each), as
+  /// GarmentCode's SkirtLevels shares its length between its levels.
+  bool depth_is_total = false;
   double max_flare = 0.25;     ///< the bottom is wider than the top by up to this × depth each side
   uint64_t seed = 1;
 };
@@ -100,10 +104,15 @@ struct TierOptions {
 /// `<panel>_tier<k>` and take their panel's placement and loop direction.
 StyledPattern add_tiers(const Pattern& pattern, const TierOptions& options = {});
 
-enum class Style { kGodets, kTiers, kGodetSkirt };
+/// GarmentCode's SkirtLevels (assets/garment_programs, skirt_levels.py) as add_tiers options: 1–5
+/// levels under the skirt, every level gathered onto the one above by one ruffle in [1, 1.7] (so
+/// the widths compound), the levels of equal depth sharing 15–60 cm.
+TierOptions skirt_levels_options(uint64_t seed);
 
-/// add_godets, add_tiers or add_godet_skirt with their default options and this seed: the one way
-/// `dataset build` and `convert` apply a style.
+enum class Style { kGodets, kTiers, kGodetSkirt, kLevels };
+
+/// add_godets, add_tiers, add_godet_skirt or add_tiers with skirt_levels_options, with their
+/// default options and this seed: the one way `dataset build` and `convert` apply a style.
 StyledPattern add_style(const Pattern& pattern, Style style, uint64_t seed);
 
 }  // namespace seamnet

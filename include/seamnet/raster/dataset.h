@@ -180,6 +180,11 @@ struct DatasetBuildOptions {
   double godet_probability = 0;
   /// The same with tiers under the skirts (add_tiers; id "<id>#tiers"); 0: none.
   double tier_probability = 0;
+  /// The same as GarmentCode's GodetSkirt (add_godet_skirt; id "<id>#godetskirt"; only garments
+  /// whose skirts all have straight level hems and no slit); 0: none.
+  double godet_skirt_probability = 0;
+  /// The same as GarmentCode's SkirtLevels (add_tiers with skirt_levels_options; id "<id>#levels"); 0: none.
+  double levels_probability = 0;
   /// Called from the calling thread as garments finish: (done, total).
   std::function<void(size_t, size_t)> progress;
 };
@@ -190,6 +195,8 @@ struct DatasetBuildSummary {
   size_t cut = 0;          ///< of which cut copies (DatasetBuildOptions::cut_probability)
   size_t godets = 0;       ///< of which copies with godets (DatasetBuildOptions::godet_probability)
   size_t tiers = 0;        ///< of which copies with tiers (DatasetBuildOptions::tier_probability)
+  size_t godet_skirts = 0; ///< of which GodetSkirt copies (DatasetBuildOptions::godet_skirt_probability)
+  size_t levels = 0;       ///< of which SkirtLevels copies (DatasetBuildOptions::levels_probability)
   size_t panels = 0;
   size_t pairs = 0;        ///< unordered panel pairs, N(N−1)/2 per garment
   size_t seam_pairs = 0;   ///< ordered pairs with a GT seam
