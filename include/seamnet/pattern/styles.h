@@ -83,7 +83,7 @@ struct TierOptions {
   int min_tiers = 1;  ///< tiers below each skirt panel, uniform in [min, max]
   int max_tiers = 2;
   /// Chance that the tiers are gathered; a gathered tier's top is ruffle times the hem above,
-  /// ruffle uniform in [1.1, max_ruffle]; otherwise 1.
+  /// ruffle uniform in [min_ruffle, max_ruffle]; otherwise 1.
   double gather_probability = 0.5;
   double min_ruffle = 1.1;
   double max_ruffle = 1.7;
