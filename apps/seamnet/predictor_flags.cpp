@@ -64,6 +64,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-insert-unsewn", f.no_insert_unsewn,
                "leave a panel with no seam unsewn instead of letting it into a seam between two others whose sides it "
                "matches, such as a four-panel skirt's side panels (ablation)");
+  cmd.add_flag("--no-stack-tiers", f.no_stack_tiers,
+               "leave a skirt's tiers sewn as the seam maps say instead of sewing each tier's top to the hem just "
+               "shorter than it (ablation)");
   cmd.add_flag("--no-short-edges", f.no_short_edges,
                "drop runs under the minimum length even when they snap to a whole short edge, such as a collar's tip "
                "(ablation)");
@@ -180,6 +183,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.collar_ungather = !f.no_collar_ungather;
   po.alike_centres = !f.no_alike_centres;
   po.insert_unsewn = !f.no_insert_unsewn;
+  po.stack_tiers = !f.no_stack_tiers;
   po.reconstruct.short_whole_edges = !f.no_short_edges;
   po.copies_by_loop_direction = !f.no_loop_direction;
   po.labels_by_loop_direction = !f.no_loop_direction;

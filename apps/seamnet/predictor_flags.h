@@ -32,6 +32,7 @@ struct PredictorFlags {
   bool no_collar_ungather = false;
   bool no_alike_centres = false;
   bool no_insert_unsewn = false;
+  bool no_stack_tiers = false;
   bool no_cut_slots = false;
   bool no_short_edges = false;
   double corner_reach_cm = -1;

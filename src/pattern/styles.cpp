@@ -325,6 +325,7 @@ StyledPattern add_tiers(const Pattern& pattern, const TierOptions& o) {
       rows.push_back({w, *hem});
     }
   if (rows.empty()) return out;
+  if (o.max_skirt_panels > 0 && static_cast<int>(rows.size()) > o.max_skirt_panels) return out;
   // The side edge at each corner: the first sewn edge from the hem's end, past unsewn edges
   // shorter than 1 cm (GarmentCode leaves zero-length slits there).
   std::set<std::pair<int, int>> sewn;
@@ -416,6 +417,7 @@ TierOptions skirt_levels_options(uint64_t seed) {
   o.min_depth_cm = 15.0;
   o.max_depth_cm = 60.0;
   o.depth_is_total = true;
+  o.max_skirt_panels = 2;
   o.seed = seed;
   return o;
 }

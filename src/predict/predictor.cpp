@@ -2593,6 +2593,16 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     added += insert_unsewn_panels(rec.seams, boundaries, corners, skirt, options_.insert_options);
   }
   dbg("inserted");
+  if (options_.stack_tiers) {
+    std::vector<bool> tier(static_cast<size_t>(n));
+    for (size_t i = 0; i < static_cast<size_t>(n); ++i)
+      tier[i] = is_skirt(out.labels[i]) || out.labels[i] == static_cast<int>(PanelLabel::kWaistband);
+    std::vector<bool> cw;
+    if (loops)
+      for (const Boundary& b : boundaries) cw.push_back(b.is_clockwise());
+    added += stack_tiers(rec.seams, boundaries, corners, tier, cw, options_.tier_stack);
+  }
+  dbg("tiers");
   if (options_.extend_to_corners)
     added += extend_to_corners(rec.seams, boundaries, corners, options_.corner_extension);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);

@@ -417,6 +417,8 @@ std::vector<Seam> self_seams(int p, std::vector<Segment> segs, const Boundary& b
   return out;
 }
 
+}  // namespace
+
 // Part of a seam with linear correspondence between fractions u0 and u1 of A.
 Seam sub_seam(const Seam& s, double u0, double u1, const Boundary& ba, const Boundary& bb) {
   Seam t = s;
@@ -427,24 +429,21 @@ Seam sub_seam(const Seam& s, double u0, double u1, const Boundary& ba, const Bou
   return t;
 }
 
-// Trims side A of `s` so it does not overlap `taken`; false when nothing sensible is left.
-bool trim_side_a(Seam& s, const BoundaryInterval& taken, const std::vector<Boundary>& bs, const ReconstructOptions& opt) {
+bool trim_side_a(Seam& s, const BoundaryInterval& taken, const std::vector<Boundary>& bs, double min_cm) {
   const Boundary& ba = bs[s.panel_a];
   double L = ba.length();
   // Any overlap at an end is trimmed, however small: the stitch writer needs every boundary
   // stretch in at most one seam. Only an overlap inside the side makes the seam give way.
   double ov = interval_overlap(s.a, taken, L);
   if (ov <= 1e-9) return true;
-  if (ov >= s.a.length_cm - opt.min_segment_cm) return false;
+  if (ov >= s.a.length_cm - min_cm) return false;
   double u0 = 0, u1 = 1;
   if (interval_covers(taken, s.a.start_cm, L)) u0 = ov / s.a.length_cm;
-  else if (interval_covers(taken, end_of(s.a, ba), L)) u1 = 1 - ov / s.a.length_cm;
+  else if (interval_covers(taken, ba.wrap(s.a.start_cm + s.a.length_cm), L)) u1 = 1 - ov / s.a.length_cm;
   else return false;  // overlap in the middle: give way entirely
   s = sub_seam(s, u0, u1, ba, bs[s.panel_b]);
   return true;
 }
-
-}  // namespace
 
 std::vector<double> uniform_positions(double L, int samples) {
   std::vector<double> out(samples);
@@ -588,10 +587,10 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
     bool ok = true;
     for (int side = 0; side < 2 && ok; ++side) {
       for (const BoundaryInterval& t : taken[side == 0 ? s.panel_a : s.panel_b]) {
-        if (side == 0) ok = trim_side_a(s, t, bs, opt);
+        if (side == 0) ok = trim_side_a(s, t, bs, opt.min_segment_cm);
         else {
           Seam f = flip_sides(s);
-          ok = trim_side_a(f, t, bs, opt);
+          ok = trim_side_a(f, t, bs, opt.min_segment_cm);
           if (ok) s = flip_sides(f);
         }
         if (!ok) break;
@@ -599,7 +598,7 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
     }
     if (ok && s.panel_a == s.panel_b && interval_overlap(s.a, s.b, bs[s.panel_a].length()) > 1e-9) {
       Seam f = flip_sides(s);  // a self seam's two sides must not share a stretch either
-      ok = trim_side_a(f, s.a, bs, opt);
+      ok = trim_side_a(f, s.a, bs, opt.min_segment_cm);
       if (ok) s = flip_sides(f);
     }
     if (!ok || s.a.length_cm < opt.min_segment_cm || s.b.length_cm < opt.min_segment_cm) continue;

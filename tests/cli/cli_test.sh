@@ -287,6 +287,13 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   expect_output predict-skirt4 "4 seams"
   check predict-skirt4-no-insert 0 "$BIN" predict "$DATA/skirts/skirt4_2021.json" -o "$TMP/skirt4_off.json" -j 1 --no-insert-unsewn
   expect_output predict-skirt4-no-insert "2 seams"
+  # Five gathered levels under skirt_dart (convert-levels above): the maps sew their tops and hems
+  # to the wrong levels; stack_tiers sews each top to the hem just shorter (reconstruct/tiers.h).
+  check predict-levels 0 "$BIN" predict "$TMP/levels.json" -o "$TMP/levels_pred.json" -j 1
+  expect_output predict-levels "13 panels, 83 candidate pairs, 24 seams"
+  check predict-levels-no-stack 0 "$BIN" predict "$TMP/levels.json" -o "$TMP/levels_off.json" -j 1 --no-stack-tiers
+  expect_output predict-levels-no-stack "23 seams"
+  predict_unchanged predict-no-stack-tiers --no-stack-tiers "without tiers"
   check predict-no-short-edges 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nse.json" --no-short-edges -j 1
   [ -s "$TMP/pred_nse.json" ] && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-short-edges: no output"; }

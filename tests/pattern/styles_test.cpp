@@ -170,6 +170,18 @@ TEST(AddTiers, SkirtLevelsShareOneDepthAndGatherEveryLevelByOneRuffle) {
   }
 }
 
+TEST(AddTiers, SkirtLevelsBuildOnTwoPanelSkirtsOnly) {
+  // Four panels in a ring, each sewn to its neighbours, as SkirtManyPanels draws them.
+  Pattern p;
+  for (int k = 0; k < 4; ++k) p.panels.push_back(rect("skirt_panel_" + std::to_string(k), 0, 0, 30, 60));
+  for (int k = 0; k < 4; ++k) p.stitches.push_back({EdgeRef{k, 1}, EdgeRef{(k + 1) % 4, 3}, false});
+  ASSERT_GT(add_tiers(p, TierOptions{}).added, 0);  // plain tiers take any number of panels
+  const StyledPattern t = add_tiers(p, skirt_levels_options(3));
+  EXPECT_EQ(t.added, 0);
+  EXPECT_EQ(t.pattern.panels.size(), 4u);
+  EXPECT_GT(add_tiers(skirt(), skirt_levels_options(3)).added, 0);
+}
+
 TEST(AddGodetSkirt, FillsTheHemsWithCutsAndSewsOneInsertPieceIntoEach) {
   const Pattern p = skirt();
   GodetSkirtOptions o;

@@ -93,6 +93,10 @@ struct TierOptions {
   /// GarmentCode's SkirtLevels shares its length between its levels.
   bool depth_is_total = false;
   double max_flare = 0.25;     ///< the bottom is wider than the top by up to this × depth each side
+  /// At most this many skirt panels with a hem (0: any number); a garment with more is returned
+  /// unchanged. GarmentCode's SkirtLevels builds on two-panel skirts only (Skirt2, PencilSkirt,
+  /// SkirtCircle, AsymmSkirtCircle), never on SkirtManyPanels.
+  int max_skirt_panels = 0;
   uint64_t seed = 1;
 };
 
@@ -106,7 +110,7 @@ StyledPattern add_tiers(const Pattern& pattern, const TierOptions& options = {})
 
 /// GarmentCode's SkirtLevels (assets/garment_programs, skirt_levels.py) as add_tiers options: 1–5
 /// levels under the skirt, every level gathered onto the one above by one ruffle in [1, 1.7] (so
-/// the widths compound), the levels of equal depth sharing 15–60 cm.
+/// the widths compound), the levels of equal depth sharing 15–60 cm; only two-panel skirts.
 TierOptions skirt_levels_options(uint64_t seed);
 
 enum class Style { kGodets, kTiers, kGodetSkirt, kLevels };

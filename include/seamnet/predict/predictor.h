@@ -34,6 +34,7 @@
 #include "seamnet/reconstruct/reconstruct.h"
 #include "seamnet/reconstruct/ring_tails.h"
 #include "seamnet/reconstruct/symmetry.h"
+#include "seamnet/reconstruct/tiers.h"
 
 namespace seamnet {
 
@@ -334,6 +335,10 @@ struct PredictorOptions {
   /// panels of a four-panel skirt that both networks read as a two-panel one.
   bool insert_unsewn = true;
   InsertOptions insert_options;
+  /// Tiers stacked by their lengths: the tubes of skirt or waistband pieces (stage 1's labels),
+  /// each tier's top sewn to the hem just shorter than it (stack_tiers, reconstruct/tiers.h).
+  bool stack_tiers = true;
+  TierStackOptions tier_stack;
   CornerExtensionOptions corner_extension;
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
   /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass, a

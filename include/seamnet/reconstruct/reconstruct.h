@@ -78,6 +78,14 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
                                     const std::vector<PairEvidence>& evidence,
                                     const ReconstructOptions& options = {});
 
+/// The part of seam `s` between fractions u0 and u1 of side A, the correspondence taken linear
+/// (two knots).
+Seam sub_seam(const Seam& s, double u0, double u1, const Boundary& a, const Boundary& b);
+
+/// Cuts off the end of side A (and B in proportion) that overlaps `taken`, however little; false
+/// when the overlap lies inside the side or leaves less than `min_cm` of it.
+bool trim_side_a(Seam& s, const BoundaryInterval& taken, const std::vector<Boundary>& boundaries, double min_cm);
+
 /// Samples positions i·L/S, i < S, on a loop of length L.
 std::vector<double> uniform_positions(double loop_length, int samples);
 
