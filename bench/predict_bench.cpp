@@ -5,7 +5,7 @@
 // Models: SEAMNET_MODELS (default <source>/models); the benchmark is skipped when they are absent.
 // SEAMNET_BENCH_MAX_PARTNERS sets PredictorOptions::max_partners (default: the predictor's default);
 // SEAMNET_BENCH_TWIN_CANDIDATES=0 turns PredictorOptions::twin_candidates off, SEAMNET_BENCH_SIDES_APART=0
-// PredictorOptions::sides_apart.
+// PredictorOptions::sides_apart, SEAMNET_BENCH_STACK_TIERS=0 PredictorOptions::stack_tiers.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -47,6 +47,7 @@ void BM_Predict(benchmark::State& state) {
   if (const char* k = std::getenv("SEAMNET_BENCH_MAX_PARTNERS")) o.max_partners = std::atoi(k);
   if (const char* k = std::getenv("SEAMNET_BENCH_TWIN_CANDIDATES")) o.twin_candidates = std::atoi(k) != 0;
   if (const char* k = std::getenv("SEAMNET_BENCH_SIDES_APART")) o.sides_apart = std::atoi(k) != 0;
+  if (const char* k = std::getenv("SEAMNET_BENCH_STACK_TIERS")) o.stack_tiers = std::atoi(k) != 0;
   if (!std::filesystem::exists(o.topology_model) || !std::filesystem::exists(o.seam_model)) {
     state.SkipWithError(("no models in " + dir).c_str());
     return;
