@@ -11,6 +11,12 @@ namespace {
 using testing_patterns::make_seam;
 using testing_patterns::rect;
 
+std::vector<bool> clockwise_of(const std::vector<Boundary>& boundaries) {
+  std::vector<bool> out;
+  for (const Boundary& b : boundaries) out.push_back(b.is_clockwise());
+  return out;
+}
+
 // Three tubes of a front (counter-clockwise: bottom [0, w], right side up, top right to left,
 // left side down) and a back (clockwise, drawn mirrored: left side up, top left to right, right
 // side down, bottom right to left): a base 30 high, then two tiers 10 high, each 1.3 times as
@@ -39,7 +45,7 @@ struct Stack {
     }
     boundaries = make_boundaries(pattern);
     eligible.assign(6, true);
-    for (const Boundary& x : boundaries) clockwise.push_back(x.is_clockwise());
+    clockwise = clockwise_of(boundaries);
   }
   double front_w(int t) const { return pattern.panels[static_cast<size_t>(2 * t)].edges[0].curve.length(); }
   double back_w(int t) const { return pattern.panels[static_cast<size_t>(2 * t + 1)].edges[1].curve.length(); }
@@ -157,8 +163,7 @@ TEST(StackTiers, AWaistbandOnASkirtThatNarrowsToItsHemStaysOnTop) {
                           make_seam(2, 94, 6, 3, 0, 6, false),
                           make_seam(2, 0, 44, 0, 70, 40), make_seam(3, 56, 44, 1, 30, 40)};
   const std::vector<Boundary> b = make_boundaries(p);
-  std::vector<bool> cw;
-  for (const Boundary& x : b) cw.push_back(x.is_clockwise());
+  const std::vector<bool> cw = clockwise_of(b);
   const size_t before = seams.size();
   EXPECT_EQ(stack_tiers(seams, b, corners, std::vector<bool>(4, true), cw), 0);
   EXPECT_EQ(seams.size(), before);
@@ -176,8 +181,7 @@ TEST(StackTiers, LeavesARingOfFourPanelsAlone) {
   std::vector<std::vector<double>> corners{{0, 40, 100, 140}, {0, 35, 95, 130}, {0, 60, 100, 160}, {0, 35, 95, 130}};
   std::vector<Seam> seams{make_seam(0, 40, 60, 1, 130, 60, false), make_seam(1, 35, 60, 2, 100, 60, false),
                           make_seam(2, 0, 60, 3, 35, 60, false), make_seam(3, 130, 60, 0, 140, 60, false)};
-  std::vector<bool> cw;
-  for (const Boundary& x : b) cw.push_back(x.is_clockwise());
+  const std::vector<bool> cw = clockwise_of(b);
   EXPECT_EQ(stack_tiers(seams, b, corners, std::vector<bool>(4, true), cw), 0);
   EXPECT_EQ(seams.size(), 4u);
 }
@@ -192,8 +196,7 @@ TEST(StackTiers, TwoUnsewnNarrowPanelsAreNoTierAboveASkirt) {
   const std::vector<Boundary> b = make_boundaries(p);
   std::vector<std::vector<double>> corners{{0, 20, 80, 100}, {0, 60, 80, 140}, {0, 15, 75, 90}, {0, 15, 75, 90}};
   std::vector<Seam> seams{make_seam(0, 20, 60, 1, 80, 60, false), make_seam(0, 100, 60, 1, 0, 60, false)};
-  std::vector<bool> cw;
-  for (const Boundary& x : b) cw.push_back(x.is_clockwise());
+  const std::vector<bool> cw = clockwise_of(b);
   EXPECT_EQ(stack_tiers(seams, b, corners, std::vector<bool>(4, true), cw), 0);
   EXPECT_EQ(seams.size(), 2u);
 }
