@@ -67,6 +67,16 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-stack-tiers", f.no_stack_tiers,
                "leave a skirt's tiers sewn as the seam maps say instead of sewing each tier's top to the hem just "
                "shorter than it (ablation)");
+  cmd.add_flag("--share-junctions", f.share_junctions,
+               "share a stretch sewn to two halves of one piece in proportion to the halves' lengths instead of where "
+               "the maps meet, such as an asymmetric bodice's waist (as GarmentCodeData sews it; GarmentCode's "
+               "mean-body set sews it at the middle)");
+  cmd.add_flag("--no-sharp-corners", f.no_sharp_corners,
+               "leave seam sides that run a few cm round a sharp corner, or stop a few cm short of one, where the "
+               "maps put them instead of moving them onto it where the end they meet is at a corner (ablation)");
+  cmd.add_flag("--no-align-vertices", f.no_align_vertices,
+               "sew each seam in proportion to its length alone instead of vertex to vertex where both sides cross "
+               "outline vertices that lie near each other, such as a trouser side seam's hip point (ablation)");
   cmd.add_flag("--no-short-edges", f.no_short_edges,
                "drop runs under the minimum length even when they snap to a whole short edge, such as a collar's tip "
                "(ablation)");
@@ -184,6 +194,9 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.alike_centres = !f.no_alike_centres;
   po.insert_unsewn = !f.no_insert_unsewn;
   po.stack_tiers = !f.no_stack_tiers;
+  po.align_vertices = !f.no_align_vertices;
+  po.sharp_corners = !f.no_sharp_corners;
+  po.share_junctions = f.share_junctions;
   po.reconstruct.short_whole_edges = !f.no_short_edges;
   po.copies_by_loop_direction = !f.no_loop_direction;
   po.labels_by_loop_direction = !f.no_loop_direction;

@@ -33,6 +33,9 @@ struct PredictorFlags {
   bool no_alike_centres = false;
   bool no_insert_unsewn = false;
   bool no_stack_tiers = false;
+  bool no_align_vertices = false;
+  bool no_sharp_corners = false;
+  bool share_junctions = false;
   bool no_cut_slots = false;
   bool no_short_edges = false;
   double corner_reach_cm = -1;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -147,6 +148,11 @@ StitchEvalResult evaluate_stitch_predictor(const std::vector<std::string>& all_f
         const std::vector<raster::CanonicalBoundary> canon = raster::canonicalise(truth);
         const std::vector<int> group = raster::congruent_panels(canon);
         std::vector<int> perm;
+        if (std::getenv("SEAMNET_DEBUG_POINTS")) {
+          std::fprintf(stderr, "points garment %s\n", files[i].c_str());
+          for (size_t k = 0; k < named.size() && k < order.size(); ++k)
+            std::fprintf(stderr, "points name panel_%zu %s\n", k, named[static_cast<size_t>(order[k])].name.c_str());
+        }
         const StitchCounts ci = evaluate_stitches_interchangeable(bs, canon, group, gt, pred, options.metrics, &perm);
         parts[t].counts_interchangeable.add(ci);
         StitchMetricsOptions with_labels = options.metrics;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <tuple>
@@ -57,6 +59,39 @@ void point_check(const std::vector<Boundary>& bs, const std::vector<Seam>& from,
       }
     }
   }
+}
+
+// SEAMNET_DEBUG_POINTS: prints each seam side whose samples miss (panel, interval, wrong / all,
+// the mean distance of the wrong ones to the true partner point; -1: no partner on that panel).
+void debug_points(const std::vector<Boundary>& bs, const std::vector<Seam>& from, const std::vector<Seam>& against,
+                  const StitchMetricsOptions& opt, const char* tag) {
+  for (const Seam& s : from)
+    for (int side = 0; side < 2; ++side) {
+      const Seam v = side == 0 ? s : flip_sides(s);
+      const Boundary& bb = bs[v.panel_b];
+      int n = std::max(1, static_cast<int>(std::floor(v.a.length_cm / opt.step_cm))), wrong = 0, none = 0;
+      double dist = 0;
+      for (int k = 0; k < n; ++k) {
+        double u = (k + 0.5) / n;
+        double pos = bs[v.panel_a].wrap(v.a.start_cm + u * v.a.length_cm);
+        Vec2 truth = bb.point_at(v.partner_position(u, bb));
+        double best = -1;
+        for (const Seam& o : against) {
+          int q;
+          double qpos;
+          if (!seam_partner(o, v.panel_a, pos, bs, &q, &qpos) || q != v.panel_b) continue;
+          double d = (bs[q].point_at(qpos) - truth).norm();
+          if (best < 0 || d < best) best = d;
+        }
+        if (best >= 0 && best <= opt.tol_cm) continue;
+        ++wrong;
+        if (best < 0) ++none; else dist += best;
+      }
+      if (wrong > 0)
+        std::fprintf(stderr, "points %s panel_%d [%.1f +%.1f] -> panel_%d: %d / %d wrong (%d unpartnered, mean %.1f cm)\n",
+                     tag, v.panel_a, v.a.start_cm, v.a.length_cm, v.panel_b, wrong, n, none,
+                     wrong > none ? dist / (wrong - none) : -1.0);
+    }
 }
 
 double iou(const BoundaryInterval& x, const BoundaryInterval& y, double L) {
@@ -419,6 +454,11 @@ StitchCounts evaluate_stitches_interchangeable(const std::vector<Boundary>& boun
         }
     }
     if (!improved) break;
+  }
+  if (std::getenv("SEAMNET_DEBUG_POINTS")) {
+    const std::vector<Seam> renamed = permute_seams(predicted, perm, canonical);
+    debug_points(boundaries, truth, renamed, options, "missed");
+    debug_points(boundaries, renamed, truth, options, "false");
   }
   if (perm_out) *perm_out = perm;
   return best;

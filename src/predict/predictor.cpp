@@ -2603,11 +2603,22 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     added += stack_tiers(rec.seams, boundaries, corners, tier, cw, options_.tier_stack);
   }
   dbg("tiers");
+  if (options_.share_junctions)
+    added += share_junctions_by_length(rec.seams, boundaries, corners, out.labels, options_.junction_share);
+  if (options_.sharp_corners)
+    added += snap_to_sharp_corners(rec.seams, boundaries, corners, real_vertices(canon, options_.sharp_turn_deg),
+                                   options_.sharp_corner_options);
   if (options_.extend_to_corners)
     added += extend_to_corners(rec.seams, boundaries, corners, options_.corner_extension);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);
   if (options_.uncross_seams) uncross_by_junctions(rec.seams, boundaries, options_.directions);
   if (options_.junction_directions) orient_by_junctions(rec.seams, boundaries, options_.directions, collars(out.labels));
+  if (options_.align_vertices) {
+    // Every vertex of the outline, however gentle its turn: a hip point joins a line to a curve
+    // without one.
+    if (align_at_vertices(rec.seams, boundaries, real_vertices(canon, 0.0), options_.vertex_align) > 0)
+      classify_seams(rec.seams, pattern, boundaries);
+  }
   out.warnings = std::move(rec.warnings);
   // The stitch writer must accept the seams.
   out.seams = writable_seams(pattern, std::move(rec.seams), out.warnings);

@@ -99,6 +99,123 @@ int extend_to_corners(std::vector<Seam>& seams, const std::vector<Boundary>& bou
   return moved;
 }
 
+int snap_to_sharp_corners(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                          const std::vector<std::vector<double>>& corners, const std::vector<std::vector<double>>& sharp,
+                          const SharpCornerOptions& o) {
+  SEAMNET_CHECK(corners.size() == boundaries.size() && sharp.size() == boundaries.size(),
+                "snap_to_sharp_corners: " << corners.size() << " and " << sharp.size() << " corner lists for "
+                                          << boundaries.size() << " boundaries");
+  int moved = 0;
+  for (size_t i = 0; i < seams.size(); ++i) {
+    Seam& s = seams[i];
+    if (s.panel_a == s.panel_b || s.knots.size() != 2) continue;
+    for (const bool on_a : {true, false})
+      for (const bool at_start : {true, false}) {
+        BoundaryInterval& x = on_a ? s.a : s.b;
+        const BoundaryInterval& y = on_a ? s.b : s.a;
+        const size_t px = static_cast<size_t>(on_a ? s.panel_a : s.panel_b);
+        const size_t py = static_cast<size_t>(on_a ? s.panel_b : s.panel_a);
+        const Boundary& bx = boundaries[px];
+        const Boundary& by = boundaries[py];
+        const double end = at_start ? x.start_cm : bx.wrap(x.start_cm + x.length_cm);
+        // Not reversed: start meets start; reversed (GarmentCode's default): start meets end.
+        const double meets = (at_start != s.reversed) ? y.start_cm : by.wrap(y.start_cm + y.length_cm);
+        if (!near_corner(by, corners[py], meets, o.at_corner_cm)) continue;
+        if (near_corner(bx, corners[px], end, o.at_corner_cm)) continue;
+        const double reach = std::min(o.max_cm, o.max_fraction * x.length_cm);
+        // The nearest corner inside the side from this end (> 0) and outside it (< 0).
+        double inside = std::numeric_limits<double>::infinity(), outside = inside;
+        double inside_at = 0, outside_at = 0;
+        for (double c : corners[px]) {
+          const double in = at_start ? bx.forward_distance(end, c) : bx.forward_distance(c, end);
+          const double out = bx.length() - in;
+          if (in > 1e-9 && in < x.length_cm && in < inside) {
+            inside = in;
+            inside_at = c;
+          }
+          if (out > 1e-9 && out < outside) {
+            outside = out;
+            outside_at = c;
+          }
+        }
+        auto is_sharp = [&](double c) { return near_corner(bx, sharp[px], c, 1e-6); };
+        auto gathering_ok = [&](double length) {
+          return std::max(length, y.length_cm) <= o.max_gathering * std::min(length, y.length_cm);
+        };
+        const bool trim = inside <= reach && is_sharp(inside_at) && gathering_ok(x.length_cm - inside);
+        bool carry = outside <= reach && is_sharp(outside_at) && gathering_ok(x.length_cm + outside);
+        if (carry) {
+          const BoundaryInterval added =
+              at_start ? BoundaryInterval{bx.wrap(end - outside), outside} : BoundaryInterval{end, outside};
+          carry = stretch_free(seams, i, static_cast<int>(px), added, bx.length());
+        }
+        if (!trim && !carry) continue;
+        const double change = trim && (!carry || inside <= outside) ? -inside : outside;
+        if (at_start) x.start_cm = bx.wrap(x.start_cm - change);
+        x.length_cm += change;
+        ++moved;
+      }
+  }
+  return moved;
+}
+
+int share_junctions_by_length(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                              const std::vector<std::vector<double>>& corners, const std::vector<int>& labels,
+                              const JunctionShareOptions& o) {
+  SEAMNET_CHECK(corners.size() == boundaries.size() && labels.size() == boundaries.size(),
+                "share_junctions_by_length: " << corners.size() << " corner lists and " << labels.size()
+                                              << " labels for " << boundaries.size() << " boundaries");
+  auto sewn = [&](int p, int q) {
+    return std::any_of(seams.begin(), seams.end(), [&](const Seam& s) {
+      return (s.panel_a == p && s.panel_b == q) || (s.panel_a == q && s.panel_b == p);
+    });
+  };
+  struct Side {
+    size_t seam;
+    bool on_a;
+  };
+  auto side_of = [&](const Side& x) -> BoundaryInterval& { return x.on_a ? seams[x.seam].a : seams[x.seam].b; };
+  auto partner_of = [&](const Side& x) { return x.on_a ? seams[x.seam].panel_b : seams[x.seam].panel_a; };
+  auto partner_length = [&](const Side& x) { return x.on_a ? seams[x.seam].b.length_cm : seams[x.seam].a.length_cm; };
+  int moved = 0;
+  for (size_t w = 0; w < boundaries.size(); ++w) {
+    const Boundary& bw = boundaries[w];
+    std::vector<Side> sides;
+    for (size_t i = 0; i < seams.size(); ++i) {
+      const Seam& s = seams[i];
+      if (s.panel_a == s.panel_b || s.knots.size() != 2) continue;
+      if (static_cast<size_t>(s.panel_a) == w) sides.push_back({i, true});
+      if (static_cast<size_t>(s.panel_b) == w) sides.push_back({i, false});
+    }
+    for (const Side& x : sides)
+      for (const Side& y : sides) {
+        const int px = partner_of(x), py = partner_of(y);
+        if (px == py || labels[static_cast<size_t>(px)] != labels[static_cast<size_t>(py)] || !sewn(px, py)) continue;
+        BoundaryInterval& ix = side_of(x);
+        BoundaryInterval& iy = side_of(y);
+        const double junction = bw.wrap(ix.start_cm + ix.length_cm);
+        if (bw.loop_distance(junction, iy.start_cm) > o.touch_cm) continue;
+        const BoundaryInterval both{ix.start_cm, bw.forward_distance(ix.start_cm, bw.wrap(iy.start_cm + iy.length_cm))};
+        if (both.length_cm > bw.length() - o.touch_cm) continue;
+        bool corner_inside = false;
+        for (double c : corners[w]) {
+          const double d = bw.forward_distance(both.start_cm, c);
+          corner_inside |= d > o.touch_cm && d < both.length_cm - o.touch_cm;
+        }
+        if (corner_inside) continue;
+        const double lx = partner_length(x), ly = partner_length(y);
+        if (lx <= 0 || ly <= 0) continue;
+        const double target = both.length_cm * lx / (lx + ly);
+        const double move = target - ix.length_cm;
+        if (std::abs(move) < o.min_move_cm || std::abs(move) > o.max_share * both.length_cm) continue;
+        ix.length_cm = target;
+        iy = {bw.wrap(ix.start_cm + target), both.length_cm - target};
+        ++moved;
+      }
+  }
+  return moved;
+}
+
 namespace {
 
 // Seam x with the stretch `cut` (at one end of its side on `panel`) taken off that side, and off
@@ -664,6 +781,79 @@ int sew_alike_centres(std::vector<Seam>& seams, const std::vector<Boundary>& bou
     ++added;
   }
   return added;
+}
+
+namespace {
+
+// Interior vertices of a side as fractions of it, in its seam direction (`backwards`: from its
+// end), sorted.
+std::vector<double> interior_fractions(const Boundary& b, const std::vector<double>& vertices,
+                                       const BoundaryInterval& iv, bool backwards, double end_cm) {
+  std::vector<double> u;
+  if (iv.length_cm <= 2 * end_cm) return u;
+  const double loop = b.length();
+  for (double v : vertices) {
+    double d = std::fmod(v - iv.start_cm, loop);
+    if (d < 0) d += loop;
+    if (d < end_cm || d > iv.length_cm - end_cm) continue;
+    u.push_back(backwards ? 1.0 - d / iv.length_cm : d / iv.length_cm);
+  }
+  std::sort(u.begin(), u.end());
+  return u;
+}
+
+}  // namespace
+
+int align_at_vertices(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                      const std::vector<std::vector<double>>& vertices, const VertexAlignOptions& o) {
+  SEAMNET_CHECK(vertices.size() == boundaries.size(),
+                "align_at_vertices: " << vertices.size() << " vertex lists for " << boundaries.size() << " boundaries");
+  int aligned = 0;
+  for (Seam& s : seams) {
+    if (s.panel_a == s.panel_b || s.knots.size() != 2) continue;
+    const double la = s.a.length_cm, lb = s.b.length_cm, shorter = std::min(la, lb);
+    if (shorter <= 0) continue;
+    const std::vector<double> ua = interior_fractions(boundaries[static_cast<size_t>(s.panel_a)],
+                                                      vertices[static_cast<size_t>(s.panel_a)], s.a, false, o.end_cm);
+    const std::vector<double> ub = interior_fractions(boundaries[static_cast<size_t>(s.panel_b)],
+                                                      vertices[static_cast<size_t>(s.panel_b)], s.b, s.reversed, o.end_cm);
+    if (ua.empty() || ub.empty()) continue;
+    if (static_cast<double>(ua.size()) * o.min_spacing_cm > la || static_cast<double>(ub.size()) * o.min_spacing_cm > lb)
+      continue;
+    const double tol = std::min(o.max_cm, o.max_fraction * shorter) / shorter;
+    // Pairs that are each other's only vertex in reach (dense vertices, a curve read as many
+    // short pieces, match nothing), in order on both sides.
+    auto within = [&](const std::vector<double>& v, double x) {
+      return std::count_if(v.begin(), v.end(), [&](double y) { return std::abs(x - y) <= tol; });
+    };
+    std::vector<std::pair<double, double>> knots;
+    for (double x : ua) {
+      if (within(ub, x) != 1) continue;
+      const double y = *std::find_if(ub.begin(), ub.end(), [&](double t) { return std::abs(x - t) <= tol; });
+      if (within(ua, y) != 1) continue;
+      if (!knots.empty() && y <= knots.back().second) continue;
+      knots.emplace_back(x, y);
+    }
+    if (knots.empty()) continue;
+    knots.insert(knots.begin(), {0.0, 0.0});
+    knots.emplace_back(1.0, 1.0);
+    // Each piece gathered about as the whole seam is.
+    const double whole = la / lb;
+    bool ok = true;
+    for (size_t k = 1; k < knots.size() && ok; ++k) {
+      const double pa = (knots[k].first - knots[k - 1].first) * la, pb = (knots[k].second - knots[k - 1].second) * lb;
+      if (pa <= 0 || pb <= 0) {
+        ok = false;
+        break;
+      }
+      const double r = (pa / pb) / whole;
+      ok = r <= o.max_piece_ratio && r >= 1.0 / o.max_piece_ratio;
+    }
+    if (!ok) continue;
+    s.knots = std::move(knots);
+    ++aligned;
+  }
+  return aligned;
 }
 
 }  // namespace seamnet

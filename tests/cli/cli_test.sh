@@ -294,6 +294,11 @@ if has_command predict && [ -f "$DATA/../../models/topology.pt" ] && [ -f "$DATA
   check predict-levels-no-stack 0 "$BIN" predict "$TMP/levels.json" -o "$TMP/levels_off.json" -j 1 --no-stack-tiers
   expect_output predict-levels-no-stack "23 seams"
   predict_unchanged predict-no-stack-tiers --no-stack-tiers "without tiers"
+  # skirt_dart has no halves sharing a stretch, no seam end round a sharp corner and no vertex pair to
+  # align.
+  predict_unchanged predict-share-junctions --share-junctions "with halves sharing a stretch"
+  predict_unchanged predict-no-sharp-corners --no-sharp-corners "without seam ends round sharp corners"
+  predict_unchanged predict-no-align-vertices --no-align-vertices "without vertices to align"
   check predict-no-short-edges 0 "$BIN" predict "$DATA/raster/skirt_dart.json" -o "$TMP/pred_nse.json" --no-short-edges -j 1
   [ -s "$TMP/pred_nse.json" ] && pass=$((pass + 1)) \
     || { fail=$((fail + 1)); echo "FAIL predict-no-short-edges: no output"; }

@@ -1,6 +1,9 @@
 // extend_to_corners: seam sides that stop short of a corner are carried on to it;
 // ungather_collar_seams: collar seams carried on onto a corner, taking the stretch from a neighbour;
-// sew_alike_centres: two alike halves sewn along their centre line.
+// sew_alike_centres: two alike halves sewn along their centre line;
+// share_junctions_by_length: a stretch shared by two halves in proportion to their lengths;
+// snap_to_sharp_corners: seam ends moved onto the sharp corners they run round or stop short of;
+// align_at_vertices: seams sewn vertex to vertex.
 #include "seamnet/reconstruct/corners.h"
 
 #include <gtest/gtest.h>
@@ -97,6 +100,178 @@ TEST(ExtendToCorners, RejectsCornerListsOfTheWrongSize) {
   Fixture f;
   std::vector<Seam> seams;
   EXPECT_THROW(extend_to_corners(seams, f.boundaries, {{0.0}}), std::exception);
+}
+
+// share_junctions_by_length. Panel 0 (90 × 50: bottom [0, 90]) has its bottom sewn to two halves
+// of one bodice, 36 and 23 cm wide (panels 1 and 2, one label, sewn to each other), read with the
+// junction at its middle.
+struct HalvesFixture {
+  Pattern pattern;
+  std::vector<Boundary> boundaries;
+  std::vector<std::vector<double>> corners{{0, 90, 140, 230}, {0, 36, 66, 102}, {0, 23, 53, 76}};
+  std::vector<int> labels{0, 1, 1};
+  std::vector<Seam> seams{make_seam(0, 0, 45, 1, 0, 36), make_seam(0, 45, 45, 2, 0, 23),
+                          make_seam(1, 36, 30, 2, 53, 30)};
+  HalvesFixture() {
+    pattern.panels = {rect("skirt", 0, 0, 90, 50), rect("left", 0, 60, 36, 30), rect("right", 40, 60, 23, 30)};
+    boundaries = make_boundaries(pattern);
+  }
+};
+
+TEST(ShareJunctionsByLength, SharesAStretchInProportionToTheHalves) {
+  HalvesFixture f;
+  EXPECT_EQ(share_junctions_by_length(f.seams, f.boundaries, f.corners, f.labels), 1);
+  const double split = 90.0 * 36 / 59;  // 54.9 cm
+  EXPECT_NEAR(f.seams[0].a.start_cm, 0.0, 1e-9);
+  EXPECT_NEAR(f.seams[0].a.length_cm, split, 1e-9);
+  EXPECT_NEAR(f.seams[1].a.start_cm, split, 1e-9);
+  EXPECT_NEAR(f.seams[1].a.length_cm, 90 - split, 1e-9);
+  EXPECT_NEAR(f.seams[0].b.length_cm, 36.0, 1e-12);  // the halves' sides stay
+  EXPECT_EQ(share_junctions_by_length(f.seams, f.boundaries, f.corners, f.labels), 0);
+}
+
+TEST(ShareJunctionsByLength, LeavesOtherKindsUnsewnHalvesCornersAndFarMoves) {
+  {
+    HalvesFixture f;  // two kinds of piece (a front and a back bodice on a one-piece sleeve cap)
+    f.labels = {0, 1, 2};
+    EXPECT_EQ(share_junctions_by_length(f.seams, f.boundaries, f.corners, f.labels), 0);
+  }
+  {
+    HalvesFixture f;  // the halves not sewn to each other
+    f.seams.pop_back();
+    EXPECT_EQ(share_junctions_by_length(f.seams, f.boundaries, f.corners, f.labels), 0);
+  }
+  {
+    HalvesFixture f;  // a corner (a dart) inside the stretch
+    f.corners[0] = {0, 30, 90, 140, 230};
+    EXPECT_EQ(share_junctions_by_length(f.seams, f.boundaries, f.corners, f.labels), 0);
+  }
+  {
+    HalvesFixture f;  // the sides do not meet: 2 cm apart
+    f.seams[1].a = {47, 43};
+    EXPECT_EQ(share_junctions_by_length(f.seams, f.boundaries, f.corners, f.labels), 0);
+  }
+  {
+    HalvesFixture f;  // the move (9.9 cm) is more than asked here
+    JunctionShareOptions o;
+    o.max_share = 0.1;
+    EXPECT_EQ(share_junctions_by_length(f.seams, f.boundaries, f.corners, f.labels, o), 0);
+  }
+  {
+    HalvesFixture f;  // alike halves: already shared out
+    f.seams[1].b.length_cm = 36;
+    EXPECT_EQ(share_junctions_by_length(f.seams, f.boundaries, f.corners, f.labels), 0);
+    EXPECT_THROW(share_junctions_by_length(f.seams, f.boundaries, f.corners, {0, 1}), std::exception);
+  }
+}
+
+// snap_to_sharp_corners. Panel 0 is 40 × 50 (bottom [0, 40]), panel 1 38 × 50 (bottom [0, 38],
+// right [38, 88], top [88, 126], left [126, 176]); all their corners are sharp (90°).
+struct SharpFixture {
+  Pattern pattern;
+  std::vector<Boundary> boundaries;
+  std::vector<std::vector<double>> corners{{0, 40, 90, 130}, {0, 38, 88, 126}};
+  SharpFixture() {
+    pattern.panels = {rect("a", 0, 0, 40, 50), rect("b", 100, 0, 38, 50)};
+    boundaries = make_boundaries(pattern);
+  }
+};
+
+TEST(SnapToSharpCorners, PullsBackARunRoundACornerAndCarriesOnOneThatStopsShort) {
+  SharpFixture f;
+  // Panel 1's bottom read 3 cm round its corner (38) onto its right side; the end meets panel 0's
+  // start (0, a corner). The lengths agreed better before (41 against 40): gathered is right.
+  std::vector<Seam> past{make_seam(0, 0, 40, 1, 0, 41)};
+  EXPECT_EQ(snap_to_sharp_corners(past, f.boundaries, f.corners, f.corners), 1);
+  EXPECT_NEAR(past[0].b.start_cm, 0.0, 1e-9);
+  EXPECT_NEAR(past[0].b.length_cm, 38.0, 1e-9);
+  EXPECT_NEAR(past[0].a.length_cm, 40.0, 1e-12);  // the side that ends at corners stays
+  EXPECT_EQ(snap_to_sharp_corners(past, f.boundaries, f.corners, f.corners), 0);
+  // Read from 3 cm after its corner (0): carried back onto it.
+  std::vector<Seam> short_of{make_seam(0, 0, 40, 1, 3, 35)};
+  EXPECT_EQ(snap_to_sharp_corners(short_of, f.boundaries, f.corners, f.corners), 1);
+  EXPECT_NEAR(short_of[0].b.start_cm, 0.0, 1e-9);
+  EXPECT_NEAR(short_of[0].b.length_cm, 38.0, 1e-9);
+  // Round the corner at the loop's start: read from 173 (3 cm before 176 ≡ 0) to 38.
+  std::vector<Seam> wrapped{make_seam(0, 0, 40, 1, 173, 41)};
+  EXPECT_EQ(snap_to_sharp_corners(wrapped, f.boundaries, f.corners, f.corners), 1);
+  EXPECT_NEAR(wrapped[0].b.start_cm, 0.0, 1e-9);
+  EXPECT_NEAR(wrapped[0].b.length_cm, 38.0, 1e-9);
+}
+
+TEST(SnapToSharpCorners, LeavesGentleFarUnmatchedTakenAndOverGatheredEnds) {
+  SharpFixture f;
+  const std::vector<std::vector<double>> none{{}, {}};
+  std::vector<Seam> gentle{make_seam(0, 0, 40, 1, 0, 41)};  // the corner is not sharp
+  EXPECT_EQ(snap_to_sharp_corners(gentle, f.boundaries, f.corners, none), 0);
+  std::vector<Seam> far{make_seam(0, 0, 40, 1, 0, 43)};  // 5 cm round it
+  EXPECT_EQ(snap_to_sharp_corners(far, f.boundaries, f.corners, f.corners), 0);
+  // The end it meets (panel 0 at 2) is no corner.
+  std::vector<Seam> unmatched{make_seam(0, 2, 38, 1, 0, 41)};
+  EXPECT_EQ(snap_to_sharp_corners(unmatched, f.boundaries, f.corners, f.corners), 0);
+  // Another seam sews the 3 cm it would carry on over.
+  std::vector<Seam> taken{make_seam(0, 0, 40, 1, 3, 35), make_seam(1, 0, 3, 0, 130, 3)};
+  EXPECT_EQ(snap_to_sharp_corners(taken, f.boundaries, f.corners, f.corners), 0);
+  // Pulled back onto its corner it would be gathered 40 / 38 = 1.053 times: more than asked here.
+  std::vector<Seam> gathered{make_seam(0, 0, 40, 1, 0, 41)};
+  SharpCornerOptions o;
+  o.max_gathering = 1.05;
+  EXPECT_EQ(snap_to_sharp_corners(gathered, f.boundaries, f.corners, f.corners, o), 0);
+  o.max_gathering = 1.06;
+  EXPECT_EQ(snap_to_sharp_corners(gathered, f.boundaries, f.corners, f.corners, o), 1);
+  std::vector<Seam> self{make_seam(1, 0, 41, 1, 88, 38)};
+  EXPECT_EQ(snap_to_sharp_corners(self, f.boundaries, f.corners, f.corners), 0);
+  EXPECT_THROW(snap_to_sharp_corners(self, f.boundaries, f.corners, {{0.0}}), std::exception);
+}
+
+// align_at_vertices. Panel 0's right side [40, 90] (50 cm) sewn to panel 1's left side read as
+// [110, 158] (48 cm); panel 0 has a vertex 35 cm up (75), panel 1 one 0.96 cm off where the
+// linear correspondence puts it.
+TEST(AlignAtVertices, SewsVertexToVertex) {
+  Fixture f;
+  // Reversed: panel 0's u meets panel 1's 1 − u; 1 − 0.72 of 48 cm from 110 is 123.44.
+  std::vector<Seam> seams{make_seam(0, 40, 50, 1, 110, 48)};
+  EXPECT_EQ(align_at_vertices(seams, f.boundaries, {{75.0}, {123.44}}), 1);
+  ASSERT_EQ(seams[0].knots.size(), 3u);
+  EXPECT_NEAR(seams[0].knots[1].first, 0.7, 1e-9);
+  EXPECT_NEAR(seams[0].knots[1].second, 0.72, 1e-9);
+  EXPECT_NEAR(seams[0].partner_position(0.7, f.boundaries[1]), 123.44, 1e-9);
+  EXPECT_NEAR(seams[0].a.length_cm, 50.0, 1e-12);  // the sides stay
+  EXPECT_NEAR(seams[0].b.start_cm, 110.0, 1e-12);
+  EXPECT_EQ(align_at_vertices(seams, f.boundaries, {{75.0}, {123.44}}), 0);  // done once
+  // Start meets start: the vertex at 0.72 of panel 1's side from its start.
+  std::vector<Seam> same{make_seam(0, 40, 50, 1, 110, 48, /*reversed=*/false)};
+  EXPECT_EQ(align_at_vertices(same, f.boundaries, {{75.0}, {110 + 0.72 * 48}}), 1);
+  EXPECT_NEAR(same[0].partner_position(0.7, f.boundaries[1]), 110 + 0.72 * 48, 1e-9);
+  // Two vertices a side, matched in order; a third on panel 0 with no partner in reach is left.
+  std::vector<Seam> two{make_seam(0, 40, 50, 1, 110, 48)};
+  EXPECT_EQ(align_at_vertices(two, f.boundaries, {{50.0, 65.0, 75.0}, {123.44, 148.0}}), 1);
+  ASSERT_EQ(two[0].knots.size(), 4u);
+  EXPECT_NEAR(two[0].knots[1].first, 0.2, 1e-9);                 // 50 ↔ 148 (1 − 38 / 48)
+  EXPECT_NEAR(two[0].knots[1].second, 1 - 38.0 / 48, 1e-9);
+  EXPECT_NEAR(two[0].knots[2].first, 0.7, 1e-9);
+}
+
+TEST(AlignAtVertices, LeavesFarAmbiguousOneSidedAndSelfSeams) {
+  Fixture f;
+  const std::vector<std::vector<std::vector<double>>> cases{
+      {{75.0}, {158 - 0.8 * 48}},         // 10 % of the side away: 4.8 cm > 4
+      {{75.0}, {123.44, 125.0}},          // two in reach: a curve read as short pieces
+      {{75.0}, {}},                       // a vertex on one side only
+      {{40.5}, {157.6}},                  // at the side's ends, not inside it
+      {{45, 50, 55, 60, 65, 70, 75, 80, 85}, {123.44}},  // a polyline's: one per 5 cm
+  };
+  for (const auto& vertices : cases) {
+    std::vector<Seam> seams{make_seam(0, 40, 50, 1, 110, 48)};
+    EXPECT_EQ(align_at_vertices(seams, f.boundaries, vertices), 0);
+    EXPECT_EQ(seams[0].knots.size(), 2u);
+  }
+  std::vector<Seam> self{make_seam(1, 110, 48, 1, 30, 48)};
+  EXPECT_EQ(align_at_vertices(self, f.boundaries, {{}, {75.0, 123.44}}), 0);
+  // A piece gathered far more than the whole seam: 2.5 cm of panel 0 against 4.8 of panel 1.
+  std::vector<Seam> gathered{make_seam(0, 40, 50, 1, 110, 48)};
+  EXPECT_EQ(align_at_vertices(gathered, f.boundaries, {{42.5}, {158 - 0.1 * 48}}), 0);
+  EXPECT_THROW(align_at_vertices(gathered, f.boundaries, {{0.0}}), std::exception);
 }
 
 // A torso (panel 0, 40 × 50), a second piece (panel 1, 30 × 50) and a collar (panel 2, 40 × 2:

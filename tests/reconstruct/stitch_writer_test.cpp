@@ -92,6 +92,26 @@ TEST(StitchWriter, SameDirectionIsRightWrong) {
   expect_faithful(p, {s});
 }
 
+TEST(StitchWriter, KnotsSewVertexToVertex) {
+  // A (10 × 20: bottom 0..10, right 10..30) sewn along bottom and right edge to B (6 × 26: bottom
+  // 0..6, right 6..32, top 32..38, left 38..64) along its left edge and bottom, read backwards from
+  // the bottom's end: a knot at A's corner (10, u 1/3) and B's (64 ≡ 0, 6 cm from the end). Two
+  // stitches, each edge whole onto its partner, and no new vertex on either.
+  Pattern p;
+  p.panels = {rect("A", 0, 0, 10, 20), rect("B", 12, 0, 6, 26)};
+  Seam s;
+  s.panel_a = 0;
+  s.panel_b = 1;
+  s.a = {0, 30};
+  s.b = {38, 32};
+  s.knots = {{0.0, 0.0}, {1.0 / 3.0, 6.0 / 32.0}, {1.0, 1.0}};
+  StitchedPattern sp = apply_seams(p, {s});
+  EXPECT_EQ(sp.pattern.stitches.size(), 2u);
+  EXPECT_EQ(sp.pattern.panels[0].edges.size(), 4u);
+  EXPECT_EQ(sp.pattern.panels[1].edges.size(), 4u);
+  expect_faithful(p, {s});
+}
+
 TEST(StitchWriter, OverlappingSeamsAreRefused) {
   Pattern p;
   p.panels = {rect("A", 0, 0, 10, 10), rect("B", 12, 0, 10, 10)};

@@ -340,6 +340,26 @@ struct PredictorOptions {
   bool stack_tiers = true;
   TierStackOptions tier_stack;
   CornerExtensionOptions corner_extension;
+  /// A stretch sewn to two halves of one piece (one label, sewn to each other) shared out in
+  /// proportion to their lengths (share_junctions_by_length, reconstruct/corners.h): an
+  /// asymmetric bodice on its skirt or waistband. Off: GarmentCodeData (gcd) shares such a
+  /// stretch about so, GarmentCode's mean-body set (gc-mean) at its middle, as the maps read it;
+  /// gcd val ~ point F1 0.9603 → 0.9621, gc-mean 0.9626 → 0.9606 (docs/RESULTS.md "Session 34").
+  bool share_junctions = false;
+  JunctionShareOptions junction_share;
+  /// Seam sides that run round a sharp corner by a few cm, or stop short of one, moved onto it
+  /// where the end they meet is at a corner, gathered or not (snap_to_sharp_corners,
+  /// reconstruct/corners.h); before extend_to_corners. gcd val, anonymised, after align_vertices:
+  /// ~ point F1 0.9586 → 0.9603, success 0.754 → 0.765; gc-mean 0.9622 → 0.9626, 0.784 → 0.789
+  /// (docs/RESULTS.md "Session 34").
+  bool sharp_corners = true;
+  double sharp_turn_deg = 45.0;
+  SharpCornerOptions sharp_corner_options;
+  /// Seams sewn vertex to vertex where both sides cross outline vertices that the linear
+  /// correspondence puts near each other (align_at_vertices, reconstruct/corners.h), the last step.
+  /// gcd val, anonymised: ~ point F1 0.9577 → 0.9586, success 0.746 → 0.754; gc-mean unchanged.
+  bool align_vertices = true;
+  VertexAlignOptions vertex_align;
   /// GarmentCode JSON: a candidate pair (a, b) makes (a, t) a candidate for every oppositely drawn
   /// twin t of a skirt or waistband b (add_twin_candidates), read by stage 2 in a second pass, a
   /// small graph of the made pairs and their sources, with the twins' labels exchanged

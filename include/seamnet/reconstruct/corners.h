@@ -42,6 +42,86 @@ struct CornerExtensionOptions {
 int extend_to_corners(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                       const std::vector<std::vector<double>>& corners, const CornerExtensionOptions& options = {});
 
+struct JunctionShareOptions {
+  /// Sides closer than this (cm) at their ends meet there; a junction this close to a corner is at it.
+  double touch_cm = 0.5;
+  /// The junction moves at most this share of the two sides' stretch, and at least `min_move_cm`.
+  double max_share = 0.25;
+  double min_move_cm = 0.5;
+};
+
+/// One stretch of a panel sewn to two halves of one piece — a skirt's waist to a front bodice cut
+/// as two halves, a waistband to them — is shared out in proportion to the halves' lengths, so both
+/// are gathered alike. The maps put the junction near the stretch's middle, where the halves are
+/// alike; an asymmetric bodice's halves are not (36.2 and 23.0 cm on 86.4 cm of waist, read 43.7 +
+/// 42.7, sewn 53.9 + 32.5: rand_BV4PVEIWGH).
+///
+/// For each two seams between different panels with one linear piece each whose sides on a panel W
+/// meet (within `touch_cm`) away from W's corners, with no corner of W inside the two sides, whose
+/// partners are two panels of one label (`labels`) sewn to each other: the junction moves so the
+/// two sides on W are as long as the stretch times each partner side's share of their sum — when
+/// that moves it at least `min_move_cm` and at most `max_share` of the stretch. Returns the number
+/// of junctions moved.
+int share_junctions_by_length(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                              const std::vector<std::vector<double>>& corners, const std::vector<int>& labels,
+                              const JunctionShareOptions& options = {});
+
+struct SharpCornerOptions {
+  /// An end moves onto a sharp corner at most this far (cm) and this share of its side away.
+  double max_cm = 4.5;
+  double max_fraction = 0.15;
+  /// Ends this close (cm) to a corner are at it.
+  double at_corner_cm = 0.5;
+  /// The seam's gathering (longer side / shorter) after the move is at most this.
+  double max_gathering = 1.25;
+};
+
+/// Seam sides that run round a sharp corner by a few cm, or stop a few cm short of one, moved onto
+/// it where the end they meet on the other side is at a corner — whatever the two lengths then
+/// are. A map read at 64 px bleeds a pixel or two (2–4 cm on a skirt) round the corner where a
+/// skirt's waist meets its side seam; and a skirt is often gathered onto its waistband, so
+/// `extend_to_corners`, which asks the lengths to agree, leaves it (a skirt's waist read 45.1 cm
+/// against its waistband's 45.2, where it is 42.2 cm corner to corner: rand_5FGHQVYZPU).
+///
+/// For each seam between two panels whose correspondence is one linear piece, each end of each
+/// side that is not at a corner (`corners[p]`) but meets a corner of the other side: when the
+/// nearest corner inside the side (the side ran past it) or outside it (stopped short, and the
+/// stretch up to it is free) is one of `sharp[p]` and within reach, the end moves onto it, the
+/// nearer of the two first. Returns the number of ends moved (call classify_seams after).
+int snap_to_sharp_corners(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                          const std::vector<std::vector<double>>& corners, const std::vector<std::vector<double>>& sharp,
+                          const SharpCornerOptions& options = {});
+
+struct VertexAlignOptions {
+  /// A vertex of one side is matched to a vertex of the other when the seam's linear
+  /// correspondence puts it at most this far (cm) …
+  double max_cm = 4.0;
+  /// … and this share of the shorter side from it.
+  double max_fraction = 0.1;
+  /// Vertices this close (cm) to a side's end are that end, not inside it.
+  double end_cm = 1.0;
+  /// Each matched piece keeps its two lengths within this ratio of the seam's own gathering.
+  double max_piece_ratio = 1.5;
+  /// Sides with more interior vertices than one per this many cm are left (an outline read as a
+  /// polyline: its vertices mark nothing).
+  double min_spacing_cm = 8.0;
+};
+
+/// A seam between two panels whose sides each cross vertices of their outline (the hip point of a
+/// trouser's side seam, where its straight leg meets the curve over the hip) is sewn vertex to
+/// vertex, as GarmentCode sews it edge by edge and a sewer matches the points a pattern marks:
+/// the linear correspondence of a side 94 cm long against one 97 cm long misses the hip point by
+/// 1.8 cm, and the whole curve above it by more than the metric's 2 cm.
+///
+/// For each seam between two panels whose correspondence is one linear piece, the interior
+/// vertices of side A (`vertices[p]`, stored-loop positions) are matched in order to those of
+/// side B where the linear correspondence puts them within `max_cm` and `max_fraction` of the
+/// shorter side, each the other's only vertex in reach, in order on both sides; the matched pairs
+/// become knots. A side with vertices closer than `min_spacing_cm` on average is left.
+/// The sides themselves do not move. Returns the number of seams given knots.
+int align_at_vertices(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                      const std::vector<std::vector<double>>& vertices, const VertexAlignOptions& options = {});
+
 struct CollarUngatherOptions {
   /// Seams whose longer side exceeds the shorter by more than this share are ungathered.
   double min_gathering = 0.03;
