@@ -141,6 +141,8 @@ void register_eval(CLI::App& app) {
   st->add_option("--max-reverse-agreement", po.directions.max_reverse_agreement, "junction directions: turn a seam only when start to end agrees at most this much");
   st->add_option("--drop-max-other", po.directions.drop_max_other, "drop-disagreeing: the most agreement the other way may have");
   st->add_option("--max-reverse-agreement-bands", po.directions.max_reverse_agreement_bands, "junction directions: the same for seams between two collars");
+  st->add_option("--max-reverse-agreement-band-side", po.directions.max_reverse_agreement_band_side,
+                 "junction directions: the same for seams between a collar and another piece");
   st->add_option("--uncross-margin", po.directions.uncross_margin, "uncross: how much more the exchanged sides must agree");
   st->add_option("--uncross-tolerance", po.directions.uncross_length_tolerance, "uncross: how much the B sides may differ in length (share)");
   st->add_flag("--mirror-average", po.mirror_average, "average both networks' readings with those of the mirror image");

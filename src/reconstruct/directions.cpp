@@ -1,6 +1,8 @@
 #include "seamnet/reconstruct/directions.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <set>
 
@@ -67,10 +69,15 @@ int orient_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& b
     // Decided on the seams as they came: the neighbour sets do not depend on directions.
     const int forward = junction_agreement(seams, k, false, boundaries, options);
     const int reverse = junction_agreement(seams, k, true, boundaries, options);
-    const int max_reverse = band(s.panel_a) && band(s.panel_b) ? options.max_reverse_agreement_bands
+    const int max_reverse = band(s.panel_a) && band(s.panel_b)   ? options.max_reverse_agreement_bands
+                            : band(s.panel_a) || band(s.panel_b) ? options.max_reverse_agreement_band_side
                                                                  : options.max_reverse_agreement;
     turn[k] = forward >= options.min_agreement && reverse <= max_reverse &&
               forward >= reverse + options.min_margin;
+    if (std::getenv("SEAMNET_DEBUG_DIRECTIONS"))
+      std::fprintf(stderr, "direction panel_%d [%.2f +%.2f] - panel_%d [%.2f +%.2f]: start to start %d, start to end %d%s\n",
+                   s.panel_a, s.a.start_cm, s.a.length_cm, s.panel_b, s.b.start_cm, s.b.length_cm, forward, reverse,
+                   turn[k] ? ": turned" : "");
   }
   int turned = 0;
   for (size_t k = 0; k < seams.size(); ++k)

@@ -89,12 +89,21 @@ TEST(OrientByJunctions, BandsTurnWithoutDisagreement) {
   EXPECT_EQ(junction_agreement(s, 2, false, b), 1);
   EXPECT_EQ(junction_agreement(s, 2, true, b), 0);
   DirectionOptions strict;
-  strict.max_reverse_agreement = strict.max_reverse_agreement_bands = -1;
+  strict.max_reverse_agreement = strict.max_reverse_agreement_bands = strict.max_reverse_agreement_band_side = -1;
   std::vector<Seam> t = s;
   EXPECT_EQ(orient_by_junctions(t, b, strict, bands), 0);
-  EXPECT_EQ(orient_by_junctions(s, b, DirectionOptions(), bands), 1);
+  DirectionOptions two_bands_only;
+  two_bands_only.max_reverse_agreement_band_side = -1;
+  std::vector<Seam> u = s;
+  EXPECT_EQ(orient_by_junctions(u, b, two_bands_only, bands), 1);
+  EXPECT_FALSE(u[2].reversed);
+  EXPECT_TRUE(u[0].reversed);  // front torso – stand: one band, limit −1 here
+  // By default a seam with a band on one side has the limit 0 too: the stand turns on the front
+  // torso, whose centre front has no seam (missed) to disagree with (rand_QRCFCEH8AY).
+  EXPECT_EQ(orient_by_junctions(s, b, DirectionOptions(), bands), 2);
   EXPECT_FALSE(s[2].reversed);
-  EXPECT_TRUE(s[0].reversed);  // front torso – stand: not two bands, limit −1
+  EXPECT_FALSE(s[0].reversed);
+  EXPECT_TRUE(s[1].reversed);  // the shoulder: no band
 }
 
 TEST(OrientByJunctions, DisagreementAloneTurnsNothing) {

@@ -31,6 +31,11 @@ struct DirectionOptions {
   /// end on its back collar. Ground truth, first 300 training patterns: all 24 start-to-start
   /// collar–collar seams score (1, 0), all 113 start-to-end ones (0, 1).
   int max_reverse_agreement_bands = 0;
+  /// The same limit for seams with a band on one side only (a collar on its neckline): a
+  /// neckline whose centre-front seam was missed has no neighbour there, and start to end scores 0
+  /// (rand_QRCFCEH8AY). gcd val ~ point F1 0.9603 → 0.9606 (−1 → 0), gc-mean 0.9626 → 0.9627
+  /// (docs/RESULTS.md "Session 34").
+  int max_reverse_agreement_band_side = 0;
   /// … and start to start beats it by at least this much.
   int min_margin = 1;
   /// drop_disagreeing_seams: a seam that disagrees as joined is dropped when the other way agrees at
@@ -60,7 +65,7 @@ int junction_agreement(const std::vector<Seam>& seams, size_t k, bool reversed, 
 /// seam reconstructed in pieces is never turned piece by piece. Knots are kept (they are measured in
 /// the seam's direction). Returns the number of seams turned.
 /// `bands` (per panel, may be empty): seams with both panels marked use
-/// `max_reverse_agreement_bands`.
+/// `max_reverse_agreement_bands`, seams with one `max_reverse_agreement_band_side`.
 int orient_by_junctions(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                         const DirectionOptions& options = {}, const std::vector<bool>& bands = {});
 
