@@ -15,6 +15,21 @@ namespace {
 
 std::pair<int, int> pair_key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
+// Distance from the predicted partner of position `pos` on v.panel_a (by the seams in `against`,
+// on v.panel_b) to `truth`: the nearest of them, or −1 when none partners it on v.panel_b.
+double partner_distance(const std::vector<Boundary>& bs, const Seam& v, double pos, const Vec2& truth,
+                        const std::vector<Seam>& against) {
+  double best = -1;
+  for (const Seam& o : against) {
+    int q;
+    double qpos;
+    if (!seam_partner(o, v.panel_a, pos, bs, &q, &qpos) || q != v.panel_b) continue;
+    const double d = (bs[q].point_at(qpos) - truth).norm();
+    if (best < 0 || d < best) best = d;
+  }
+  return best;
+}
+
 // Samples both sides of each seam in `from`; checks each against `against`. Adds to the totals
 // per type of the sampled seam and, with labels, to by_labels[pair][slot], [slot + 1].
 void point_check(const std::vector<Boundary>& bs, const std::vector<Seam>& from, const std::vector<Seam>& against,
@@ -38,16 +53,8 @@ void point_check(const std::vector<Boundary>& bs, const std::vector<Seam>& from,
         double u = (k + 0.5) / n;
         double pos = ba.wrap(v.a.start_cm + u * v.a.length_cm);
         Vec2 truth = bb.point_at(v.partner_position(u, bb));
-        bool ok = false;
-        for (const Seam& o : against) {
-          int q;
-          double qpos;
-          if (!seam_partner(o, v.panel_a, pos, bs, &q, &qpos) || q != v.panel_b) continue;
-          if ((bs[q].point_at(qpos) - truth).norm() <= opt.tol_cm) {
-            ok = true;
-            break;
-          }
-        }
+        const double d = partner_distance(bs, v, pos, truth, against);
+        const bool ok = d >= 0 && d <= opt.tol_cm;
         ++*total;
         ++(*t_total)[static_cast<int>(s.type)];
         if (tally) ++(*tally)[static_cast<size_t>(slot)];
@@ -75,14 +82,7 @@ void debug_points(const std::vector<Boundary>& bs, const std::vector<Seam>& from
         double u = (k + 0.5) / n;
         double pos = bs[v.panel_a].wrap(v.a.start_cm + u * v.a.length_cm);
         Vec2 truth = bb.point_at(v.partner_position(u, bb));
-        double best = -1;
-        for (const Seam& o : against) {
-          int q;
-          double qpos;
-          if (!seam_partner(o, v.panel_a, pos, bs, &q, &qpos) || q != v.panel_b) continue;
-          double d = (bs[q].point_at(qpos) - truth).norm();
-          if (best < 0 || d < best) best = d;
-        }
+        const double best = partner_distance(bs, v, pos, truth, against);
         if (best >= 0 && best <= opt.tol_cm) continue;
         ++wrong;
         if (best < 0) ++none; else dist += best;
