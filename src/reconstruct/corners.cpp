@@ -16,6 +16,16 @@ bool near_corner(const Boundary& b, const std::vector<double>& corners, double x
   return std::any_of(corners.begin(), corners.end(), [&](double c) { return b.loop_distance(x, c) <= tolerance_cm; });
 }
 
+// Where a side starts (`at_start`) or ends on its loop.
+double side_end(const Boundary& b, const BoundaryInterval& iv, bool at_start) {
+  return at_start ? iv.start_cm : b.wrap(iv.start_cm + iv.length_cm);
+}
+
+// How far `c` lies from a side's end `end` into the side (`inward`) or out of it, along the loop.
+double distance_from_end(const Boundary& b, double end, double c, bool at_start, bool inward) {
+  return at_start == inward ? b.forward_distance(end, c) : b.forward_distance(c, end);
+}
+
 // Whether no seam but seams[skip] sews any of `iv` on `panel`.
 bool stretch_free(const std::vector<Seam>& seams, size_t skip, int panel, const BoundaryInterval& iv, double loop_cm) {
   for (size_t j = 0; j < seams.size(); ++j) {
@@ -56,19 +66,17 @@ int extend_to_corners(std::vector<Seam>& seams, const std::vector<Boundary>& bou
         const int px = on_a ? s.panel_a : s.panel_b, py = on_a ? s.panel_b : s.panel_a;
         const Boundary& bx = boundaries[static_cast<size_t>(px)];
         const Boundary& by = boundaries[static_cast<size_t>(py)];
-        const double y_end = by.wrap(y.start_cm + y.length_cm);
         const double reach = std::min(o.max_cm, o.max_fraction * std::min(x.length_cm, y.length_cm));
         for (const bool at_start : {true, false}) {
-          const double end = at_start ? x.start_cm : bx.wrap(x.start_cm + x.length_cm);
+          const double end = side_end(bx, x, at_start);
           // Not reversed: start meets start; reversed (GarmentCode's default): start meets end.
-          const double meets = (at_start != s.reversed) ? y.start_cm : y_end;
+          const double meets = side_end(by, y, at_start != s.reversed);
           if (!near_corner(by, corners[static_cast<size_t>(py)], meets, o.at_corner_cm)) continue;
           if (near_corner(bx, corners[static_cast<size_t>(px)], end, o.at_corner_cm)) continue;
           // The nearest corner outward (grow) or inward (shrink) of this end.
           double gap = std::numeric_limits<double>::infinity();
           for (double c : corners[static_cast<size_t>(px)]) {
-            const bool backward = at_start == grow;
-            const double d = backward ? bx.forward_distance(c, end) : bx.forward_distance(end, c);
+            const double d = distance_from_end(bx, end, c, at_start, !grow);
             if (d > 1e-9) gap = std::min(gap, d);
           }
           if (gap > reach) continue;
@@ -117,9 +125,9 @@ int snap_to_sharp_corners(std::vector<Seam>& seams, const std::vector<Boundary>&
         const size_t py = static_cast<size_t>(on_a ? s.panel_b : s.panel_a);
         const Boundary& bx = boundaries[px];
         const Boundary& by = boundaries[py];
-        const double end = at_start ? x.start_cm : bx.wrap(x.start_cm + x.length_cm);
+        const double end = side_end(bx, x, at_start);
         // Not reversed: start meets start; reversed (GarmentCode's default): start meets end.
-        const double meets = (at_start != s.reversed) ? y.start_cm : by.wrap(y.start_cm + y.length_cm);
+        const double meets = side_end(by, y, at_start != s.reversed);
         if (!near_corner(by, corners[py], meets, o.at_corner_cm)) continue;
         if (near_corner(bx, corners[px], end, o.at_corner_cm)) continue;
         const double reach = std::min(o.max_cm, o.max_fraction * x.length_cm);
@@ -127,7 +135,7 @@ int snap_to_sharp_corners(std::vector<Seam>& seams, const std::vector<Boundary>&
         double inside = std::numeric_limits<double>::infinity(), outside = inside;
         double inside_at = 0, outside_at = 0;
         for (double c : corners[px]) {
-          const double in = at_start ? bx.forward_distance(end, c) : bx.forward_distance(c, end);
+          const double in = distance_from_end(bx, end, c, at_start, /*inward=*/true);
           const double out = bx.length() - in;
           if (in > 1e-9 && in < x.length_cm && in < inside) {
             inside = in;
@@ -327,10 +335,10 @@ int ungather_collar_seams(std::vector<Seam>& seams, const std::vector<Boundary>&
       std::optional<std::pair<bool, double>> back;  // (at its start, by how much)
       double back_miss = o.at_corner_cm;
       for (const bool at_start : {true, false}) {
-        const double end = at_start ? y.start_cm : by.wrap(y.start_cm + y.length_cm);
+        const double end = side_end(by, y, at_start);
         if (near_corner(by, cy, end, o.at_corner_cm)) continue;
         for (double c : vy) {
-          const double gap = at_start ? by.forward_distance(end, c) : by.forward_distance(c, end);
+          const double gap = distance_from_end(by, end, c, at_start, /*inward=*/true);
           if (std::abs(gap - missing) > back_miss || gap < 1e-6 || gap >= y.length_cm) continue;
           back_miss = std::abs(gap - missing);
           back = std::make_pair(at_start, gap);
@@ -361,10 +369,10 @@ int ungather_collar_seams(std::vector<Seam>& seams, const std::vector<Boundary>&
     std::optional<BoundaryInterval> best;
     double best_miss = o.at_corner_cm;
     for (const bool at_start : {true, false}) {
-      const double end = at_start ? x.start_cm : bx.wrap(x.start_cm + x.length_cm);
+      const double end = side_end(bx, x, at_start);
       if (near_corner(bx, cx, end, o.at_corner_cm)) continue;
       for (double c : vx) {
-        const double gap = at_start ? bx.forward_distance(c, end) : bx.forward_distance(end, c);
+        const double gap = distance_from_end(bx, end, c, at_start, /*inward=*/false);
         if (std::abs(gap - missing) > best_miss || gap < 1e-6) continue;
         const BoundaryInterval added = at_start ? BoundaryInterval{c, gap} : BoundaryInterval{end, gap};
         // What other seams sew there is taken from them; never from a collar's own seams, a dart,
