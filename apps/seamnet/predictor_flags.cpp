@@ -49,6 +49,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-twin-shares", f.no_twin_shares,
                "drop a twin's whole claim when its twin wins it, instead of keeping what it claims beyond the winner's "
                "stretch or a share of a one-piece waistband (ablation)");
+  cmd.add_flag("--no-twin-probability", f.no_twin_probability,
+               "keep a competition's winner at its own stage-1 pair probability instead of giving it its dropped "
+               "rival's where that is higher (ablation)");
   cmd.add_flag("--no-collar-lengths", f.no_collar_lengths,
                "leave two collar pieces (not twins) claiming one neckline to exclusive samples instead of giving it to "
                "the one whose length agrees (ablation)");
@@ -74,6 +77,13 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-sharp-corners", f.no_sharp_corners,
                "leave seam sides that run a few cm round a sharp corner, or stop a few cm short of one, where the "
                "maps put them instead of moving them onto it where the end they meet is at a corner (ablation)");
+  cmd.add_flag("--no-trim-corners", f.no_trim_corners,
+               "leave seam sides that both run on past sharp corners as the maps read them instead of trimming them "
+               "back to the corners where the lengths then agree (ablation)");
+  cmd.add_flag("--no-balance-clusters", f.no_balance_clusters,
+               "match a seam's clusters as the maps split them instead of letting a cluster much shorter than its "
+               "partner take in its side's unmatched clusters next to it, such as a sleeve cap whose map dips in the "
+               "middle (ablation)");
   cmd.add_flag("--no-align-vertices", f.no_align_vertices,
                "sew each seam in proportion to its length alone instead of vertex to vertex where both sides cross "
                "outline vertices that lie near each other, such as a trouser side seam's hip point (ablation)");
@@ -188,6 +198,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.resolve_twins = !f.no_twins;
   po.twins.by_loop_direction = !f.no_loop_direction;
   po.twins.keep_remainder = !f.no_twin_shares;
+  po.twins.winner_takes_probability = !f.no_twin_probability;
   po.twins.collar_lengths = !f.no_collar_lengths;
   po.collar_exchange = !f.no_collar_exchange;
   po.collar_ungather = !f.no_collar_ungather;
@@ -196,7 +207,9 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.stack_tiers = !f.no_stack_tiers;
   po.align_vertices = !f.no_align_vertices;
   po.sharp_corners = !f.no_sharp_corners;
+  po.trim_corners = !f.no_trim_corners;
   po.share_junctions = f.share_junctions;
+  po.reconstruct.balance_clusters = !f.no_balance_clusters;
   po.reconstruct.short_whole_edges = !f.no_short_edges;
   po.copies_by_loop_direction = !f.no_loop_direction;
   po.labels_by_loop_direction = !f.no_loop_direction;

@@ -35,6 +35,9 @@ struct PredictorFlags {
   bool no_stack_tiers = false;
   bool no_align_vertices = false;
   bool no_sharp_corners = false;
+  bool no_trim_corners = false;
+  bool no_twin_probability = false;
+  bool no_balance_clusters = false;
   bool share_junctions = false;
   bool no_cut_slots = false;
   bool no_short_edges = false;

@@ -1103,6 +1103,9 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
     switch (share_twin_claim(evidence[c.winner], evidence[c.loser], c.shared, o, band && !elsewhere)) {
       case TwinShare::kNone:
         dropped[c.loser] = true;
+        if (o.winner_takes_probability && band)
+          evidence[c.winner].rival_probability =
+              std::max(evidence[c.winner].rival_probability, evidence[c.loser].pair_probability);
         break;
       case TwinShare::kRest:
         trimmed[c.loser] = true;
@@ -2605,6 +2608,9 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   dbg("tiers");
   if (options_.share_junctions)
     added += share_junctions_by_length(rec.seams, boundaries, corners, out.labels, options_.junction_share);
+  if (options_.trim_corners)
+    added += trim_to_agreeing_corners(rec.seams, boundaries, corners, real_vertices(canon, options_.sharp_turn_deg),
+                                      options_.corner_trim);
   if (options_.sharp_corners)
     added += snap_to_sharp_corners(rec.seams, boundaries, corners, real_vertices(canon, options_.sharp_turn_deg),
                                    options_.sharp_corner_options);

@@ -167,6 +167,64 @@ int snap_to_sharp_corners(std::vector<Seam>& seams, const std::vector<Boundary>&
   return moved;
 }
 
+int trim_to_agreeing_corners(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                             const std::vector<std::vector<double>>& corners,
+                             const std::vector<std::vector<double>>& sharp, const CornerTrimOptions& o) {
+  SEAMNET_CHECK(corners.size() == boundaries.size() && sharp.size() == boundaries.size(),
+                "trim_to_agreeing_corners: " << corners.size() << " and " << sharp.size() << " corner lists for "
+                                             << boundaries.size() << " boundaries");
+  auto ratio = [](double x, double y) { return std::max(x, y) / std::max(1e-9, std::min(x, y)); };
+  int trimmed = 0;
+  for (Seam& s : seams) {
+    if (s.panel_a == s.panel_b || s.knots.size() != 2) continue;
+    if (ratio(s.a.length_cm, s.b.length_cm) <= o.min_ratio) continue;
+    // Per side: the trims (from its start, from its end) it may take, each leaving both ends at
+    // corners.
+    std::vector<std::pair<double, double>> choices[2];
+    for (int side = 0; side < 2; ++side) {
+      const BoundaryInterval& x = side == 0 ? s.a : s.b;
+      const size_t p = static_cast<size_t>(side == 0 ? s.panel_a : s.panel_b);
+      const Boundary& b = boundaries[p];
+      double cut[2][2];  // per end: {0, distance inward to the nearest sharp corner in reach}
+      int count[2] = {0, 0};
+      for (const bool at_start : {true, false}) {
+        const int e = at_start ? 0 : 1;
+        const double end = side_end(b, x, at_start);
+        if (near_corner(b, corners[p], end, o.at_corner_cm)) cut[e][count[e]++] = 0;
+        double nearest = std::numeric_limits<double>::infinity();
+        for (double c : sharp[p]) {
+          const double in = distance_from_end(b, end, c, at_start, /*inward=*/true);
+          if (in > o.at_corner_cm && in <= o.max_fraction * x.length_cm) nearest = std::min(nearest, in);
+        }
+        if (std::isfinite(nearest)) cut[e][count[e]++] = nearest;
+      }
+      for (int i = 0; i < count[0]; ++i)
+        for (int j = 0; j < count[1]; ++j)
+          if (cut[0][i] + cut[1][j] < x.length_cm) choices[side].emplace_back(cut[0][i], cut[1][j]);
+    }
+    double best = o.max_ratio;
+    std::optional<std::pair<std::pair<double, double>, std::pair<double, double>>> take;
+    for (const auto& ca : choices[0])
+      for (const auto& cb : choices[1]) {
+        if (ca.first + ca.second + cb.first + cb.second <= 0) continue;
+        const double r = ratio(s.a.length_cm - ca.first - ca.second, s.b.length_cm - cb.first - cb.second);
+        if (r <= best) {
+          best = r;
+          take = std::make_pair(ca, cb);
+        }
+      }
+    if (!take) continue;
+    auto apply = [&](BoundaryInterval& x, const Boundary& b, std::pair<double, double> c) {
+      x.start_cm = b.wrap(x.start_cm + c.first);
+      x.length_cm -= c.first + c.second;
+    };
+    apply(s.a, boundaries[static_cast<size_t>(s.panel_a)], take->first);
+    apply(s.b, boundaries[static_cast<size_t>(s.panel_b)], take->second);
+    ++trimmed;
+  }
+  return trimmed;
+}
+
 int share_junctions_by_length(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                               const std::vector<std::vector<double>>& corners, const std::vector<int>& labels,
                               const JunctionShareOptions& o) {

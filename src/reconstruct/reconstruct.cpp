@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <tuple>
@@ -550,6 +552,74 @@ std::vector<Cluster> side_clusters(const Prepared& g, const std::vector<PairEvid
   return cluster_segments(side_b ? g.segs_b[k] : g.segs_a[k], bs[panel], g.self_cover[panel], opt);
 }
 
+// Step 3b: matched cluster c (of clusters `cs` on panel `panel`, evidence item k) is shorter than its
+// partner's `target` length: it takes in the unmatched clusters of its side next to it, the gaps
+// between them filled, one at a time while that brings the lengths closer (a map that dipped under
+// the threshold in the middle of a sleeve cap split one seam into two clusters), when it is at least
+// balance_min_share of that length already (not a seam built from scraps). Kept only when the
+// lengths then differ at most balance_max_ratio; a gap that another pair's run at least
+// balance_block_confidence sure claims by more than a quarter stops it, and so does a vertex in it
+// turning more than balance_max_turn_deg. True when c changed.
+bool balance_cluster(std::vector<Cluster>& cs, size_t c, std::vector<bool>& used, double target, int panel, size_t k,
+                     const Prepared& g, const std::vector<PairEvidence>& evidence, const Boundary& b,
+                     const ReconstructOptions& opt) {
+  auto ratio = [&](double sewn) { return std::max(sewn, target) / std::max(1e-9, std::min(sewn, target)); };
+  if (ratio(cs[c].sewn) <= opt.balance_min_ratio || cs[c].sewn < opt.balance_min_share * target) return false;
+  std::vector<BoundaryInterval> claimed;  // other pairs' sure runs on this panel
+  for (size_t m = 0; m < evidence.size(); ++m) {
+    if (m == k) continue;
+    for (int side = 0; side < 2; ++side) {
+      if ((side == 0 ? evidence[m].panel_a : evidence[m].panel_b) != panel) continue;
+      for (const Segment& sg : side == 0 ? g.segs_a[m] : g.segs_b[m])
+        if (sg.confidence >= opt.balance_block_confidence) claimed.push_back(sg.iv);
+    }
+  }
+  const double L = b.length();
+  Cluster cur = cs[c];
+  std::vector<size_t> taken;
+  for (;;) {
+    size_t best = cs.size();
+    Cluster best_merged;
+    for (size_t u = 0; u < cs.size(); ++u) {
+      if (u == c || used[u] || std::find(taken.begin(), taken.end(), u) != taken.end()) continue;
+      for (int after = 0; after < 2; ++after) {
+        const Cluster& first = after ? cur : cs[u];
+        const Cluster& second = after ? cs[u] : cur;
+        const double e = end_of(first.segs.back(), b);
+        const BoundaryInterval gap{e, b.forward_distance(e, second.segs.front().start_cm)};
+        if (gap.length_cm > opt.balance_gap_cm || covered_fraction(gap, claimed, L) > 0.25) continue;
+        bool sharp = false;  // a corner in the gap: a godet's V, not a map's dip
+        for (auto [pos, turn] : g.turns[static_cast<size_t>(panel)])
+          sharp |= turn > opt.balance_max_turn_deg && interval_covers(gap, pos, L, 0);
+        if (sharp) continue;
+        Cluster m;
+        m.segs = first.segs;
+        const BoundaryInterval& join = second.segs.front();
+        m.segs.back().length_cm = b.forward_distance(m.segs.back().start_cm, end_of(join, b));
+        m.segs.insert(m.segs.end(), second.segs.begin() + 1, second.segs.end());
+        m.sewn = 0;
+        for (const auto& iv : m.segs) m.sewn += iv.length_cm;
+        if (m.sewn >= L - 1e-9) continue;
+        m.confidence = (cur.confidence * cur.sewn + cs[u].confidence * cs[u].sewn) / (cur.sewn + cs[u].sewn);
+        if (ratio(m.sewn) < ratio(best < cs.size() ? best_merged.sewn : cur.sewn)) {
+          best = u;
+          best_merged = m;
+        }
+      }
+    }
+    if (best == cs.size()) break;
+    cur = best_merged;
+    taken.push_back(best);
+  }
+  if (taken.empty() || ratio(cur.sewn) > opt.balance_max_ratio) return false;
+  if (std::getenv("SEAMNET_DEBUG_BALANCE"))
+    std::fprintf(stderr, "balance panel %d item %zu: %.1f -> %.1f (target %.1f) [%.1f +%.1f]\n", panel, k, cs[c].sewn,
+                 cur.sewn, target, cur.segs.front().start_cm, b.forward_distance(cur.segs.front().start_cm, end_of(cur.segs.back(), b)));
+  cs[c] = cur;
+  for (size_t u : taken) used[u] = true;
+  return true;
+}
+
 }  // namespace
 
 ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Boundary>& bs,
@@ -563,9 +633,18 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
     if (pe.panel_a == pe.panel_b) continue;
     const Boundary& ba = bs[pe.panel_a];
     const Boundary& bb = bs[pe.panel_b];
-    const auto ca = side_clusters(g, evidence, k, false, bs, opt), cb = side_clusters(g, evidence, k, true, bs, opt);
+    auto ca = side_clusters(g, evidence, k, false, bs, opt), cb = side_clusters(g, evidence, k, true, bs, opt);
     // Step 3: cluster matching (learned, or by length, shape and end geometry).
-    for (auto [i, j] : assign_clusters(match_costs(ca, ba, g.sewn[pe.panel_a], cb, bb, g.sewn[pe.panel_b], opt))) {
+    const auto assigned = assign_clusters(match_costs(ca, ba, g.sewn[pe.panel_a], cb, bb, g.sewn[pe.panel_b], opt));
+    if (opt.balance_clusters) {
+      std::vector<bool> used_a(ca.size()), used_b(cb.size());
+      for (auto [i, j] : assigned) used_a[i] = used_b[j] = true;
+      for (auto [i, j] : assigned) {
+        if (ca[i].sewn < cb[j].sewn) balance_cluster(ca, i, used_a, cb[j].sewn, pe.panel_a, k, g, evidence, ba, opt);
+        else balance_cluster(cb, j, used_b, ca[i].sewn, pe.panel_b, k, g, evidence, bb, opt);
+      }
+    }
+    for (auto [i, j] : assigned) {
       double ratio = std::max(ca[i].sewn, cb[j].sewn) / std::max(1e-9, std::min(ca[i].sewn, cb[j].sewn));
       if (ratio > opt.max_gathering) {
         res.warnings.push_back("panels '" + pattern.panels[pe.panel_a].name + "' and '" + pattern.panels[pe.panel_b].name +
@@ -574,8 +653,9 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
         if (opt.drop_over_gathering) continue;
       }
       const double map_conf = 0.5 * (ca[i].confidence + cb[j].confidence);
-      double conf = map_conf * pe.pair_probability;
-      if (conf < opt.min_seam_confidence && map_conf < opt.sure_map_confidence) continue;
+      const double conf = map_conf * pe.pair_probability;
+      const double floor_conf = map_conf * std::max(pe.pair_probability, pe.rival_probability);
+      if (floor_conf < opt.min_seam_confidence && map_conf < opt.sure_map_confidence) continue;
       for (Seam& s : correspond(pe.panel_a, ca[i], pe.panel_b, cb[j], ba, bb, conf)) seams.push_back(s);
     }
   }

@@ -3,6 +3,7 @@
 // sew_alike_centres: two alike halves sewn along their centre line;
 // share_junctions_by_length: a stretch shared by two halves in proportion to their lengths;
 // snap_to_sharp_corners: seam ends moved onto the sharp corners they run round or stop short of;
+// trim_to_agreeing_corners: both sides trimmed back to sharp corners where the lengths then agree;
 // align_at_vertices: seams sewn vertex to vertex.
 #include "seamnet/reconstruct/corners.h"
 
@@ -222,6 +223,41 @@ TEST(SnapToSharpCorners, LeavesGentleFarUnmatchedTakenAndOverGatheredEnds) {
   std::vector<Seam> self{make_seam(1, 0, 41, 1, 88, 38)};
   EXPECT_EQ(snap_to_sharp_corners(self, f.boundaries, f.corners, f.corners), 0);
   EXPECT_THROW(snap_to_sharp_corners(self, f.boundaries, f.corners, {{0.0}}), std::exception);
+}
+
+// trim_to_agreeing_corners, on Fixture: panel 0's right side [40, 90] and panel 1's left side
+// [110, 160], each 50 cm.
+TEST(TrimToAgreeingCorners, BothSidesPastTheirCornersAreTrimmedWhereTheLengthsThenAgree) {
+  Fixture f;
+  // Panel 0 read 10 cm on onto its top (to 100), panel 1 from 2 cm before its corner to 2 cm past
+  // the next (108 to 2, across the loop's start): 60 against 54.
+  std::vector<Seam> seams{make_seam(0, 40, 60, 1, 108, 54)};
+  EXPECT_EQ(trim_to_agreeing_corners(seams, f.boundaries, f.corners, f.corners), 1);
+  EXPECT_NEAR(seams[0].a.start_cm, 40.0, 1e-9);
+  EXPECT_NEAR(seams[0].a.length_cm, 50.0, 1e-9);
+  EXPECT_NEAR(seams[0].b.start_cm, 110.0, 1e-9);
+  EXPECT_NEAR(seams[0].b.length_cm, 50.0, 1e-9);
+  EXPECT_EQ(trim_to_agreeing_corners(seams, f.boundaries, f.corners, f.corners), 0);
+}
+
+TEST(TrimToAgreeingCorners, LeavesAgreeingGentleAndUnmatchedSeams) {
+  Fixture f;
+  const std::vector<std::vector<double>> none{{}, {}};
+  std::vector<Seam> gentle{make_seam(0, 40, 60, 1, 108, 54)};  // no corner is sharp
+  EXPECT_EQ(trim_to_agreeing_corners(gentle, f.boundaries, f.corners, none), 0);
+  // Lengths within min_ratio already (52 against 50): left to the other steps.
+  std::vector<Seam> close{make_seam(0, 40, 52, 1, 110, 50)};
+  EXPECT_EQ(trim_to_agreeing_corners(close, f.boundaries, f.corners, f.corners), 0);
+  // Panel 1's end (155) is no corner and none lies in reach inward: no trim leaves it at one.
+  std::vector<Seam> unmatched{make_seam(0, 40, 60, 1, 108, 47)};
+  EXPECT_EQ(trim_to_agreeing_corners(unmatched, f.boundaries, f.corners, f.corners), 0);
+  // Trimmed, the lengths would still differ (50 against panel 1's bottom, 30): gathered.
+  std::vector<Seam> gathered{make_seam(0, 40, 60, 1, 0, 30)};
+  EXPECT_EQ(trim_to_agreeing_corners(gathered, f.boundaries, f.corners, f.corners), 0);
+  EXPECT_NEAR(gathered[0].a.length_cm, 60.0, 1e-12);
+  std::vector<Seam> self{make_seam(0, 40, 60, 0, 130, 54)};
+  EXPECT_EQ(trim_to_agreeing_corners(self, f.boundaries, f.corners, f.corners), 0);
+  EXPECT_THROW(trim_to_agreeing_corners(self, f.boundaries, f.corners, {{0.0}}), std::exception);
 }
 
 // align_at_vertices. Panel 0's right side [40, 90] (50 cm) sewn to panel 1's left side read as

@@ -190,6 +190,13 @@ TEST(Reconstruct, LowConfidenceAndOverGatheredSeamsCanBeDropped) {
   EXPECT_EQ(reconstruct_seams(p, bs, {make(600, 640)}, o).seams.size(), 1u);  // 10 cm vs 10 cm
   o.min_seam_confidence = 0.35;
   EXPECT_TRUE(reconstruct_seams(p, bs, {make(600, 640)}, o).seams.empty());
+  // A pair that beat a rival stage 1 believed at 0.9 passes the floor as the rival would have,
+  // its confidence still its own.
+  PairEvidence winner = make(600, 640);
+  winner.rival_probability = 0.9;
+  auto passed = reconstruct_seams(p, bs, {winner}, o);
+  ASSERT_EQ(passed.seams.size(), 1u);
+  EXPECT_NEAR(passed.seams[0].confidence, 0.3, 1e-6);
   // 10 cm against 40 cm (B's whole left edge): reported; dropped only when asked.
   o.min_seam_confidence = 0;
   auto kept = reconstruct_seams(p, bs, {make(480, 640)}, o);
@@ -201,6 +208,63 @@ TEST(Reconstruct, LowConfidenceAndOverGatheredSeamsCanBeDropped) {
   EXPECT_TRUE(dropped.seams.empty());
   ASSERT_FALSE(dropped.warnings.empty());
   EXPECT_NE(dropped.warnings[0].find("(dropped)"), std::string::npos);
+}
+
+TEST(Reconstruct, AClusterShortOfItsPartnerTakesInItsSidesOtherClusters) {
+  // A's right edge (positions 10..40) is lit with a 6 cm dip in the middle (two clusters, 10 and
+  // 14 cm) against B's whole left edge (50..80, 30 cm): ratio 2.1. Balanced, A's side is the whole
+  // edge, the dip filled; without, it is the longer cluster alone.
+  Pattern p;
+  p.panels = {rect("A", 0, 0, 10, 30), rect("B", 12, 0, 10, 30), rect("C", -12, 0, 10, 30)};
+  auto bs = make_boundaries(p);
+  auto reading = [](const Boundary& b, double from, double to, float value) {
+    BoundaryEvidence e;
+    e.position_cm = uniform_positions(b.length(), 320);  // 0.25 cm
+    e.prob.assign(320, 0.0f);
+    for (size_t i = 0; i < e.prob.size(); ++i)
+      if (e.position_cm[i] >= from && e.position_cm[i] < to) e.prob[i] = value;
+    return e;
+  };
+  PairEvidence ab;
+  ab.panel_a = 0;
+  ab.panel_b = 1;
+  ab.a = reading(bs[0], 10, 20, 0.9f);
+  for (size_t i = 0; i < ab.a.prob.size(); ++i)
+    if (ab.a.position_cm[i] >= 26 && ab.a.position_cm[i] < 40) ab.a.prob[i] = 0.9f;
+  ab.b = reading(bs[1], 50, 80, 0.9f);
+  ReconstructOptions o;
+  o.balance_clusters = true;
+  auto res = reconstruct_seams(p, bs, {ab}, o);
+  ASSERT_EQ(res.seams.size(), 1u);
+  EXPECT_NEAR(res.seams[0].a.start_cm, 10.0, 0.3);
+  EXPECT_NEAR(res.seams[0].a.length_cm, 30.0, 0.3);
+  EXPECT_NEAR(res.seams[0].b.length_cm, 30.0, 0.3);
+  o.balance_clusters = false;
+  res = reconstruct_seams(p, bs, {ab}, o);
+  ASSERT_EQ(res.seams.size(), 1u);
+  EXPECT_NEAR(res.seams[0].a.start_cm, 26.0, 0.3);
+  EXPECT_NEAR(res.seams[0].a.length_cm, 14.0, 0.3);
+  // The dip sewn to C by a sure run: A keeps its longer cluster, C its stretch.
+  PairEvidence ac;
+  ac.panel_a = 0;
+  ac.panel_b = 2;
+  ac.a = reading(bs[0], 20, 26, 0.9f);
+  ac.b = reading(bs[2], 10, 16, 0.9f);
+  o.balance_clusters = true;
+  res = reconstruct_seams(p, bs, {ab, ac}, o);
+  ASSERT_EQ(res.seams.size(), 2u);
+  for (const Seam& s : res.seams) {
+    if (s.panel_b == 1) EXPECT_NEAR(s.a.length_cm, 14.0, 0.3);
+    else EXPECT_NEAR(s.a.length_cm, 6.0, 0.3);
+  }
+  // … but a weak run there (under balance_block_confidence) does not stop it.
+  ac.a = reading(bs[0], 20, 26, 0.4f);
+  ac.b = reading(bs[2], 10, 16, 0.4f);
+  o.threshold = 0.3;
+  res = reconstruct_seams(p, bs, {ab, ac}, o);
+  bool whole = false;
+  for (const Seam& s : res.seams) whole |= s.panel_b == 1 && std::abs(s.a.length_cm - 30.0) < 0.3;
+  EXPECT_TRUE(whole);
 }
 
 TEST(Reconstruct, SmallEndOverlapsAreTrimmedSoStitchesCanBeWritten) {

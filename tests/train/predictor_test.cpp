@@ -1163,6 +1163,30 @@ TEST(ResolveTwinClaims, DropsTheTwinWhoseSidesDisagreeInLength) {
   EXPECT_EQ(c.evidence[0].panel_b, 1);
 }
 
+TEST(ResolveTwinClaims, TheWinnerTakesTheDroppedRivalsPairProbabilityOnAWaistband) {
+  // Stage 1 believed the rival (panel 2, 0.6 cm too long) more. Where the claimed panel is a
+  // waistband the winner carries the rival's 0.8 as rival_probability, unless
+  // winner_takes_probability is off; its own probability stays. Elsewhere nothing changes.
+  const ReconstructOptions ro = PredictorOptions().reconstruct;
+  const int wb = static_cast<int>(PanelLabel::kWaistband), skirt = static_cast<int>(PanelLabel::kFrontSkirt);
+  for (bool band : {true, false})
+    for (bool takes : {true, false}) {
+      TwinCase c = twin_case(20.6);
+      c.evidence[0].pair_probability = 0.5;
+      c.evidence[1].pair_probability = 0.8;
+      TwinOptions o;
+      o.winner_takes_probability = takes;
+      const std::vector<int> labels{band ? wb : skirt, skirt, skirt};
+      EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro, o, {},
+                                    nullptr, labels),
+                1);
+      ASSERT_EQ(c.evidence.size(), 1u);
+      EXPECT_EQ(c.evidence[0].panel_b, 1);
+      EXPECT_DOUBLE_EQ(c.evidence[0].pair_probability, 0.5);
+      EXPECT_DOUBLE_EQ(c.evidence[0].rival_probability, band && takes ? 0.8 : 0.0);
+    }
+}
+
 TEST(ResolveTwinClaims, TwinsDrawnFromOppositeFacesAreDecidedByLoopDirection) {
   // Q1 redrawn clockwise (GarmentCode's back pieces): equal lengths cannot decide, the loop can —
   // P runs counter-clockwise, so Q2 (counter-clockwise) keeps the claim.

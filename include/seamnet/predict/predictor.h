@@ -93,6 +93,13 @@ struct TwinOptions {
   bool collar_lengths = true;
   double collar_exact = 0.03;
   double collar_margin = 0.1;
+  /// Where the claimed panel is a waistband (stage 1's label), a winner whose rival's claim is
+  /// dropped passes the seam confidence floor with the rival's pair probability where that is
+  /// higher (PairEvidence::rival_probability): stage 1 shares its belief that a waistband half is
+  /// sewn to one of two near-identical skirt pieces between them, and the competition decided
+  /// which (rand_RWFZMUL7G5: each pair under the floor). For any claimed panel, tiered and
+  /// levelled skirts lost more than plain ones gained (docs/RESULTS.md "Session 35").
+  bool winner_takes_probability = true;
 };
 
 /// How the predictor prepares a pattern for the networks. GarmentCode panels (the training data)
@@ -355,6 +362,11 @@ struct PredictorOptions {
   bool sharp_corners = true;
   double sharp_turn_deg = 45.0;
   SharpCornerOptions sharp_corner_options;
+  /// Seam sides that both run on past sharp corners (sharp_turn_deg) trimmed back to them where
+  /// the lengths then agree (trim_to_agreeing_corners, reconstruct/corners.h); before
+  /// sharp_corners.
+  bool trim_corners = true;
+  CornerTrimOptions corner_trim;
   /// Seams sewn vertex to vertex where both sides cross outline vertices that the linear
   /// correspondence puts near each other (align_at_vertices, reconstruct/corners.h), the last step.
   /// gcd val, anonymised: ~ point F1 0.9577 → 0.9586, success 0.746 → 0.754; gc-mean unchanged.
@@ -400,7 +412,7 @@ struct PredictorOptions {
   /// Reconstruction for learned maps: a sample is sewn at map value ≥ 0.2 (after exclusive
   /// samples only the winning map has a value there), runs < 2 cm dropped (unless they snap to a
   /// whole short edge), matched clusters whose lengths differ more than 3× dropped, seams below
-  /// confidence 0.4 dropped unless their maps alone are ≥ 0.9 sure (each measured on gcd val,
+  /// confidence 0.4 dropped unless their maps alone are ≥ 0.9 sure, clusters balanced (step 3b) (each measured on gcd val,
   /// docs/RESULTS.md "How each step of the predictor was chosen", "Session 28").
   ReconstructOptions reconstruct = [] {
     ReconstructOptions r;
@@ -409,6 +421,7 @@ struct PredictorOptions {
     r.drop_over_gathering = true;
     r.min_seam_confidence = 0.4;
     r.sure_map_confidence = 0.9;
+    r.balance_clusters = true;
     return r;
   }();
 };

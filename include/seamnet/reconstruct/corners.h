@@ -92,6 +92,32 @@ int snap_to_sharp_corners(std::vector<Seam>& seams, const std::vector<Boundary>&
                           const std::vector<std::vector<double>>& corners, const std::vector<std::vector<double>>& sharp,
                           const SharpCornerOptions& options = {});
 
+struct CornerTrimOptions {
+  /// An end moves inward onto a sharp corner at most this share of its side away.
+  double max_fraction = 0.35;
+  /// Ends this close (cm) to a corner are at it.
+  double at_corner_cm = 0.5;
+  /// The seam's two lengths differ more than this factor before …
+  double min_ratio = 1.1;
+  /// … and at most this after.
+  double max_ratio = 1.03;
+};
+
+/// Seam sides that both run on round sharp corners, each past its own, trimmed back to them when
+/// the trimmed lengths then agree: a circle skirt's side seam read 40.3 cm on the back (11 cm
+/// round the hem's corner, its map's weak tail joined across the corner) against 33.1 cm on the
+/// front (2 cm round each corner), where each is 29.2 cm corner to corner (rand_VBD3L6KDI1).
+/// `snap_to_sharp_corners` needs one end already at a corner; here neither is.
+///
+/// For each seam between two panels whose correspondence is one linear piece and whose lengths
+/// differ by more than `min_ratio`: each end of each side may stay or move inward onto the
+/// nearest of `sharp[p]` within `max_fraction` of the side. Of the choices that move an end and
+/// leave every end of both sides at a corner (`corners[p]`), the one whose lengths agree best is
+/// taken when they agree within `max_ratio`. Returns the number of seams trimmed.
+int trim_to_agreeing_corners(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
+                             const std::vector<std::vector<double>>& corners,
+                             const std::vector<std::vector<double>>& sharp, const CornerTrimOptions& options = {});
+
 struct VertexAlignOptions {
   /// A vertex of one side is matched to a vertex of the other when the seam's linear
   /// correspondence puts it at most this far (cm) …

@@ -42,6 +42,10 @@ struct PairEvidence {
   int panel_a = -1, panel_b = -1;
   BoundaryEvidence a, b;     ///< for a self pair only `a` is used
   double pair_probability = 1.0;
+  /// Stage 1's probability of a rival pair this one beat for the same stretch (the predictor's
+  /// twin competitions), else 0: the seam confidence floor (min_seam_confidence) reads the larger
+  /// of the two, the order of confidence only pair_probability.
+  double rival_probability = 0.0;
 };
 
 struct ReconstructOptions {
@@ -64,6 +68,19 @@ struct ReconstructOptions {
   /// … unless the two clusters' mean map probability is at least this (the maps are sure where
   /// stage 1 doubted the pair). > 1: never.
   double sure_map_confidence = 2.0;
+  /// Step 3b: a matched cluster more than balance_min_ratio shorter than its partner, but at
+  /// least balance_min_share of the partner's length, takes in the
+  /// unmatched clusters of its side next to it (gaps ≤ balance_gap_cm, filled) while that brings
+  /// the lengths closer, kept when they then differ ≤ balance_max_ratio. A gap more than a quarter
+  /// claimed by another pair's run of mean map value ≥ balance_block_confidence stops it, and so
+  /// does a vertex in the gap turning more than balance_max_turn_deg (the corners of a godet's V).
+  bool balance_clusters = false;
+  double balance_min_ratio = 1.8;
+  double balance_min_share = 0.4;
+  double balance_max_ratio = 1.25;
+  double balance_gap_cm = 15.0;
+  double balance_block_confidence = 0.6;
+  double balance_max_turn_deg = 45.0;
   /// Step 3 scores cluster pairs with this learned matcher (matcher.h); null: the geometric cost.
   std::shared_ptr<const ClusterMatcher> matcher;
 };
