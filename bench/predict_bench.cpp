@@ -7,7 +7,8 @@
 // SEAMNET_BENCH_TWIN_CANDIDATES=0 turns PredictorOptions::twin_candidates off, SEAMNET_BENCH_SIDES_APART=0
 // PredictorOptions::sides_apart, SEAMNET_BENCH_STACK_TIERS=0 PredictorOptions::stack_tiers,
 // SEAMNET_BENCH_SHARP_CORNERS=0 PredictorOptions::sharp_corners, SEAMNET_BENCH_ALIGN_VERTICES=0
-// PredictorOptions::align_vertices.
+// PredictorOptions::align_vertices, SEAMNET_BENCH_TRIM_CORNERS=0 PredictorOptions::trim_corners,
+// SEAMNET_BENCH_BALANCE_CLUSTERS=0 ReconstructOptions::balance_clusters.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -52,6 +53,8 @@ void BM_Predict(benchmark::State& state) {
   if (const char* k = std::getenv("SEAMNET_BENCH_STACK_TIERS")) o.stack_tiers = std::atoi(k) != 0;
   if (const char* k = std::getenv("SEAMNET_BENCH_SHARP_CORNERS")) o.sharp_corners = std::atoi(k) != 0;
   if (const char* k = std::getenv("SEAMNET_BENCH_ALIGN_VERTICES")) o.align_vertices = std::atoi(k) != 0;
+  if (const char* k = std::getenv("SEAMNET_BENCH_TRIM_CORNERS")) o.trim_corners = std::atoi(k) != 0;
+  if (const char* k = std::getenv("SEAMNET_BENCH_BALANCE_CLUSTERS")) o.reconstruct.balance_clusters = std::atoi(k) != 0;
   if (!std::filesystem::exists(o.topology_model) || !std::filesystem::exists(o.seam_model)) {
     state.SkipWithError(("no models in " + dir).c_str());
     return;
