@@ -1069,10 +1069,12 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
   // A competition counts only while neither side has been dropped: the winner of an earlier, more
   // decisive one might be the loser here, and its loser no longer claims anything.
   std::vector<bool> dropped(evidence.size(), false), trimmed(evidence.size(), false);
+  std::vector<Competition> decided;
   int count = 0;
   for (const Competition& c : competitions) {
     if (dropped[c.winner] || dropped[c.loser] || trimmed[c.loser]) continue;
     ++count;
+    decided.push_back(c);
     if (std::getenv("SEAMNET_DEBUG_EVIDENCE"))
       std::fprintf(stderr, "twin: %d-%d beats %d-%d on %d (%.3f)\n", evidence[c.winner].panel_a, evidence[c.winner].panel_b,
                    evidence[c.loser].panel_a, evidence[c.loser].panel_b, c.shared, c.decisiveness);
@@ -1113,6 +1115,28 @@ int resolve_twin_claims(std::vector<PairEvidence>& evidence, const std::vector<d
       case TwinShare::kSplit:
         trimmed[c.loser] = trimmed[c.winner] = true;
         break;
+    }
+  }
+  // Two skirt pieces on two waistband halves: where the winner (s, w) beat (s, l) on the waistband
+  // s and (w, s2) on w, the pair left over, (l, s2), is the other half of that decision and passes
+  // the floor with the two losers' probabilities too.
+  if (o.winner_takes_probability) {
+    auto other = [&](const PairEvidence& e, int p) { return e.panel_a == p ? e.panel_b : e.panel_a; };
+    for (const Competition& c1 : decided) {
+      if (!dropped[c1.loser] || static_cast<size_t>(c1.shared) >= labels.size() ||
+          labels[static_cast<size_t>(c1.shared)] != static_cast<int>(PanelLabel::kWaistband))
+        continue;
+      const int w = other(evidence[c1.winner], c1.shared), l = other(evidence[c1.loser], c1.shared);
+      for (const Competition& c2 : decided) {
+        if (c2.winner != c1.winner || c2.shared != w || !dropped[c2.loser]) continue;
+        const int s2 = other(evidence[c2.loser], w);
+        for (size_t k = 0; k < evidence.size(); ++k) {
+          PairEvidence& e = evidence[k];
+          if (dropped[k] || std::minmax(e.panel_a, e.panel_b) != std::minmax(l, s2)) continue;
+          e.rival_probability = std::max(
+              {e.rival_probability, evidence[c1.loser].pair_probability, evidence[c2.loser].pair_probability});
+        }
+      }
     }
   }
   std::vector<PairEvidence> kept;

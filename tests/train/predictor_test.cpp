@@ -1187,6 +1187,51 @@ TEST(ResolveTwinClaims, TheWinnerTakesTheDroppedRivalsPairProbabilityOnAWaistban
     }
 }
 
+TEST(ResolveTwinClaims, ThePairLeftOverByAWaistbandDecisionPassesTheFloorToo) {
+  // Two waistband halves (bottoms 20 and 21 cm) and two skirt pieces (tops 20 and 20.6 cm), each
+  // skirt read as sewn to each half. (B1, S1) agree exactly and win on B1 and on S1; (B2, S2),
+  // 21 against 20.6, is decided by no competition of its own, and stage 1 gave it 0.3. It is the
+  // other half of the decision: it carries the losers' 0.7 and 0.8.
+  namespace tp = testing_patterns;
+  const ReconstructOptions ro = PredictorOptions().reconstruct;
+  for (bool takes : {true, false}) {
+    TwinCase c;
+    c.pattern.panels = {tp::rect("b1", 0, 0, 20, 5), tp::rect("b2", 0, 0, 21, 5), tp::rect("s1", 0, 0, 20, 30),
+                        tp::rect("s2", 0, 0, 20.6, 30)};
+    c.boundaries = make_boundaries(c.pattern);
+    c.vertices = real_vertices(raster::canonicalise(c.pattern), 3.0);
+    c.perimeter = {50, 52, 100, 101.2};
+    c.area = {100, 105, 600, 618};
+    const double band[2] = {20, 21}, top[2] = {20, 20.6}, p[2][2] = {{0.9, 0.7}, {0.8, 0.3}};
+    for (int b = 0; b < 2; ++b)
+      for (int k = 0; k < 2; ++k) {
+        PairEvidence e;
+        e.panel_a = b, e.panel_b = 2 + k, e.pair_probability = p[b][k];
+        e.a = stretch(2 * band[b] + 10, 0, band[b]);
+        e.b = stretch(2 * top[k] + 60, top[k] + 30, 2 * top[k] + 30);
+        c.evidence.push_back(e);
+      }
+    TwinOptions o;
+    o.tolerance = 0.06;
+    o.winner_takes_probability = takes;
+    const int wb = static_cast<int>(PanelLabel::kWaistband), skirt = static_cast<int>(PanelLabel::kFrontSkirt);
+    EXPECT_EQ(resolve_twin_claims(c.evidence, c.perimeter, c.area, c.vertices, c.pattern, c.boundaries, ro, o, {},
+                                  nullptr, {wb, wb, skirt, skirt}),
+              2);
+    ASSERT_EQ(c.evidence.size(), 2u);
+    for (const PairEvidence& e : c.evidence) {
+      if (e.panel_a == 0) {
+        EXPECT_EQ(e.panel_b, 2);
+        EXPECT_DOUBLE_EQ(e.rival_probability, takes ? 0.7 : 0.0);  // its rival on the waistband
+      } else {
+        EXPECT_EQ(e.panel_b, 3);
+        EXPECT_DOUBLE_EQ(e.pair_probability, 0.3);
+        EXPECT_DOUBLE_EQ(e.rival_probability, takes ? 0.8 : 0.0);
+      }
+    }
+  }
+}
+
 TEST(ResolveTwinClaims, TwinsDrawnFromOppositeFacesAreDecidedByLoopDirection) {
   // Q1 redrawn clockwise (GarmentCode's back pieces): equal lengths cannot decide, the loop can —
   // P runs counter-clockwise, so Q2 (counter-clockwise) keeps the claim.

@@ -98,7 +98,9 @@ struct TwinOptions {
   /// higher (PairEvidence::rival_probability): stage 1 shares its belief that a waistband half is
   /// sewn to one of two near-identical skirt pieces between them, and the competition decided
   /// which (rand_RWFZMUL7G5: each pair under the floor). For any claimed panel, tiered and
-  /// levelled skirts lost more than plain ones gained (docs/RESULTS.md "Session 35").
+  /// levelled skirts lost more than plain ones gained (docs/RESULTS.md "Session 35"). Where the
+  /// winner (s, w) beat (s, l) on waistband s and (w, s2) on w, the pair left over, (l, s2), is
+  /// the other half of that decision and passes the floor with the two losers' probabilities too.
   bool winner_takes_probability = true;
 };
 
