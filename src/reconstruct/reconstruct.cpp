@@ -23,6 +23,9 @@ struct Segment {
 
 double end_of(const BoundaryInterval& iv, const Boundary& b) { return b.wrap(iv.start_cm + iv.length_cm); }
 
+// How many times the longer of two sewn lengths is the shorter.
+double length_ratio(double x, double y) { return std::max(x, y) / std::max(1e-9, std::min(x, y)); }
+
 // Step 1: runs above threshold on a loop.
 std::vector<Segment> extract_segments(const BoundaryEvidence& ev, const Boundary& b, const std::vector<double>& corners,
                                       const ReconstructOptions& opt) {
@@ -563,7 +566,7 @@ std::vector<Cluster> side_clusters(const Prepared& g, const std::vector<PairEvid
 bool balance_cluster(std::vector<Cluster>& cs, size_t c, std::vector<bool>& used, double target, int panel, size_t k,
                      const Prepared& g, const std::vector<PairEvidence>& evidence, const Boundary& b,
                      const ReconstructOptions& opt) {
-  auto ratio = [&](double sewn) { return std::max(sewn, target) / std::max(1e-9, std::min(sewn, target)); };
+  auto ratio = [&](double sewn) { return length_ratio(sewn, target); };
   if (ratio(cs[c].sewn) <= opt.balance_min_ratio || cs[c].sewn < opt.balance_min_share * target) return false;
   std::vector<BoundaryInterval> claimed;  // other pairs' sure runs on this panel
   for (size_t m = 0; m < evidence.size(); ++m) {
@@ -612,9 +615,11 @@ bool balance_cluster(std::vector<Cluster>& cs, size_t c, std::vector<bool>& used
     taken.push_back(best);
   }
   if (taken.empty() || ratio(cur.sewn) > opt.balance_max_ratio) return false;
-  if (std::getenv("SEAMNET_DEBUG_BALANCE"))
+  if (std::getenv("SEAMNET_DEBUG_BALANCE")) {
+    const double from = cur.segs.front().start_cm;
     std::fprintf(stderr, "balance panel %d item %zu: %.1f -> %.1f (target %.1f) [%.1f +%.1f]\n", panel, k, cs[c].sewn,
-                 cur.sewn, target, cur.segs.front().start_cm, b.forward_distance(cur.segs.front().start_cm, end_of(cur.segs.back(), b)));
+                 cur.sewn, target, from, b.forward_distance(from, end_of(cur.segs.back(), b)));
+  }
   cs[c] = cur;
   for (size_t u : taken) used[u] = true;
   return true;
@@ -645,7 +650,7 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
       }
     }
     for (auto [i, j] : assigned) {
-      double ratio = std::max(ca[i].sewn, cb[j].sewn) / std::max(1e-9, std::min(ca[i].sewn, cb[j].sewn));
+      const double ratio = length_ratio(ca[i].sewn, cb[j].sewn);
       if (ratio > opt.max_gathering) {
         res.warnings.push_back("panels '" + pattern.panels[pe.panel_a].name + "' and '" + pattern.panels[pe.panel_b].name +
                                "': sewn lengths differ " + std::to_string(ratio).substr(0, 4) + "×" +
