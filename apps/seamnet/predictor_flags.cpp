@@ -80,6 +80,12 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
   cmd.add_flag("--no-trim-corners", f.no_trim_corners,
                "leave seam sides that both run on past sharp corners as the maps read them instead of trimming them "
                "back to the corners where the lengths then agree (ablation)");
+  cmd.add_flag("--no-trim-bleeds", f.no_trim_bleeds,
+               "leave seams whose two lengths agree but whose sides both ran a few cm past their sharp corners as the "
+               "maps read them instead of trimming them back (ablation)");
+  cmd.add_flag("--no-self-corners", f.no_self_corners,
+               "leave self-stitches (darts) out of the trim back to agreeing corners and the snap onto sharp "
+               "corners (ablation)");
   cmd.add_flag("--no-balance-clusters", f.no_balance_clusters,
                "match a seam's clusters as the maps split them instead of letting a cluster much shorter than its "
                "partner take in its side's unmatched clusters next to it, such as a sleeve cap whose map dips in the "
@@ -208,6 +214,9 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.align_vertices = !f.no_align_vertices;
   po.sharp_corners = !f.no_sharp_corners;
   po.trim_corners = !f.no_trim_corners;
+  po.corner_trim.trim_agreeing_bleeds = !f.no_trim_bleeds;
+  po.corner_trim.self_seams = !f.no_self_corners;
+  po.sharp_corner_options.self_seams = !f.no_self_corners;
   po.share_junctions = f.share_junctions;
   po.reconstruct.balance_clusters = !f.no_balance_clusters;
   po.reconstruct.short_whole_edges = !f.no_short_edges;

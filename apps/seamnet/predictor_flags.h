@@ -36,6 +36,8 @@ struct PredictorFlags {
   bool no_align_vertices = false;
   bool no_sharp_corners = false;
   bool no_trim_corners = false;
+  bool no_trim_bleeds = false;
+  bool no_self_corners = false;
   bool no_twin_probability = false;
   bool no_balance_clusters = false;
   bool share_junctions = false;

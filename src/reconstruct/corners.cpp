@@ -116,7 +116,7 @@ int snap_to_sharp_corners(std::vector<Seam>& seams, const std::vector<Boundary>&
   int moved = 0;
   for (size_t i = 0; i < seams.size(); ++i) {
     Seam& s = seams[i];
-    if (s.panel_a == s.panel_b || s.knots.size() != 2) continue;
+    if ((s.panel_a == s.panel_b && !o.self_seams) || s.knots.size() != 2) continue;
     for (const bool on_a : {true, false})
       for (const bool at_start : {true, false}) {
         BoundaryInterval& x = on_a ? s.a : s.b;
@@ -156,6 +156,8 @@ int snap_to_sharp_corners(std::vector<Seam>& seams, const std::vector<Boundary>&
           const BoundaryInterval added =
               at_start ? BoundaryInterval{bx.wrap(end - outside), outside} : BoundaryInterval{end, outside};
           carry = stretch_free(seams, i, static_cast<int>(px), added, bx.length());
+          // A self-stitch's side must not run on onto its own other side.
+          if (s.panel_a == s.panel_b) carry = carry && interval_overlap(added, y, bx.length()) <= 1e-6;
         }
         if (!trim && !carry) continue;
         const double change = trim && (!carry || inside <= outside) ? -inside : outside;
@@ -176,8 +178,10 @@ int trim_to_agreeing_corners(std::vector<Seam>& seams, const std::vector<Boundar
   auto ratio = [](double x, double y) { return std::max(x, y) / std::max(1e-9, std::min(x, y)); };
   int trimmed = 0;
   for (Seam& s : seams) {
-    if (s.panel_a == s.panel_b || s.knots.size() != 2) continue;
-    if (ratio(s.a.length_cm, s.b.length_cm) <= o.min_ratio) continue;
+    if ((s.panel_a == s.panel_b && !o.self_seams) || s.knots.size() != 2) continue;
+    // Lengths that already agree: only both sides' short bleeds round their corners are trimmed.
+    const bool agree = ratio(s.a.length_cm, s.b.length_cm) <= o.min_ratio;
+    if (agree && !o.trim_agreeing_bleeds) continue;
     // Per side: the trims (from its start, from its end) it may take, each leaving both ends at
     // corners.
     std::vector<std::pair<double, double>> choices[2];
@@ -185,6 +189,8 @@ int trim_to_agreeing_corners(std::vector<Seam>& seams, const std::vector<Boundar
       const BoundaryInterval& x = side == 0 ? s.a : s.b;
       const size_t p = static_cast<size_t>(side == 0 ? s.panel_a : s.panel_b);
       const Boundary& b = boundaries[p];
+      const double reach = agree ? std::min(o.bleed_max_cm, o.bleed_max_fraction * x.length_cm)
+                                 : o.max_fraction * x.length_cm;
       double cut[2][2];  // per end: {0, distance inward to the nearest sharp corner in reach}
       int count[2] = {0, 0};
       for (const bool at_start : {true, false}) {
@@ -194,7 +200,7 @@ int trim_to_agreeing_corners(std::vector<Seam>& seams, const std::vector<Boundar
         double nearest = std::numeric_limits<double>::infinity();
         for (double c : sharp[p]) {
           const double in = distance_from_end(b, end, c, at_start, /*inward=*/true);
-          if (in > o.at_corner_cm && in <= o.max_fraction * x.length_cm) nearest = std::min(nearest, in);
+          if (in > o.at_corner_cm && in <= reach) nearest = std::min(nearest, in);
         }
         if (std::isfinite(nearest)) cut[e][count[e]++] = nearest;
       }

@@ -30,6 +30,14 @@ struct Fixture {
   }
 };
 
+// Both sides of `s` are [a0, a0 + la] and [b0, b0 + lb].
+void expect_sides(const Seam& s, double a0, double la, double b0, double lb) {
+  EXPECT_NEAR(s.a.start_cm, a0, 1e-9);
+  EXPECT_NEAR(s.a.length_cm, la, 1e-9);
+  EXPECT_NEAR(s.b.start_cm, b0, 1e-9);
+  EXPECT_NEAR(s.b.length_cm, lb, 1e-9);
+}
+
 TEST(ExtendToCorners, CarriesAShortSideOnToTheCornerItsPartnerEndsAt) {
   Fixture f;
   // Panel 0's right side (corner to corner) to panel 1's left side read 4 cm short of the corner
@@ -220,9 +228,24 @@ TEST(SnapToSharpCorners, LeavesGentleFarUnmatchedTakenAndOverGatheredEnds) {
   EXPECT_EQ(snap_to_sharp_corners(gathered, f.boundaries, f.corners, f.corners, o), 0);
   o.max_gathering = 1.06;
   EXPECT_EQ(snap_to_sharp_corners(gathered, f.boundaries, f.corners, f.corners, o), 1);
+  EXPECT_THROW(snap_to_sharp_corners(gathered, f.boundaries, f.corners, {{0.0}}), std::exception);
+}
+
+TEST(SnapToSharpCorners, SelfStitchesToo) {
+  SharpFixture f;
+  // Panel 1's bottom read 3 cm round its corner (38) against its own top [88, 126]: pulled back.
   std::vector<Seam> self{make_seam(1, 0, 41, 1, 88, 38)};
-  EXPECT_EQ(snap_to_sharp_corners(self, f.boundaries, f.corners, f.corners), 0);
-  EXPECT_THROW(snap_to_sharp_corners(self, f.boundaries, f.corners, {{0.0}}), std::exception);
+  EXPECT_EQ(snap_to_sharp_corners(self, f.boundaries, f.corners, f.corners), 1);
+  EXPECT_NEAR(self[0].a.start_cm, 0.0, 1e-9);
+  EXPECT_NEAR(self[0].a.length_cm, 38.0, 1e-9);
+  SharpCornerOptions off;
+  off.self_seams = false;
+  std::vector<Seam> kept{make_seam(1, 0, 41, 1, 88, 38)};
+  EXPECT_EQ(snap_to_sharp_corners(kept, f.boundaries, f.corners, f.corners, off), 0);
+  // Stopped 2 cm short of the corner (38) where its own other side starts (37.6, at the corner):
+  // carried on, it would run onto that side.
+  std::vector<Seam> onto_itself{make_seam(1, 0, 36, 1, 37.6, 36)};
+  EXPECT_EQ(snap_to_sharp_corners(onto_itself, f.boundaries, f.corners, f.corners), 0);
 }
 
 // trim_to_agreeing_corners, on Fixture: panel 0's right side [40, 90] and panel 1's left side
@@ -233,11 +256,32 @@ TEST(TrimToAgreeingCorners, BothSidesPastTheirCornersAreTrimmedWhereTheLengthsTh
   // the next (108 to 2, across the loop's start): 60 against 54.
   std::vector<Seam> seams{make_seam(0, 40, 60, 1, 108, 54)};
   EXPECT_EQ(trim_to_agreeing_corners(seams, f.boundaries, f.corners, f.corners), 1);
-  EXPECT_NEAR(seams[0].a.start_cm, 40.0, 1e-9);
-  EXPECT_NEAR(seams[0].a.length_cm, 50.0, 1e-9);
-  EXPECT_NEAR(seams[0].b.start_cm, 110.0, 1e-9);
-  EXPECT_NEAR(seams[0].b.length_cm, 50.0, 1e-9);
+  expect_sides(seams[0], 40.0, 50.0, 110.0, 50.0);
   EXPECT_EQ(trim_to_agreeing_corners(seams, f.boundaries, f.corners, f.corners), 0);
+}
+
+TEST(TrimToAgreeingCorners, AgreeingSidesThatBledRoundTheirCornersAreTrimmedToo) {
+  Fixture f;
+  // Panel 0 read from 2 cm before its corner (40) to 4 cm past the next (90); panel 1 from 3 cm
+  // before its corner (110) to 3 cm past the next (160 ≡ 0): 56 against 56, 50 corner to corner.
+  std::vector<Seam> seams{make_seam(0, 38, 56, 1, 107, 56)};
+  EXPECT_EQ(trim_to_agreeing_corners(seams, f.boundaries, f.corners, f.corners), 1);
+  expect_sides(seams[0], 40.0, 50.0, 110.0, 50.0);
+  // Without the option, agreeing lengths are left.
+  CornerTrimOptions off;
+  off.trim_agreeing_bleeds = false;
+  std::vector<Seam> kept{make_seam(0, 38, 56, 1, 107, 56)};
+  EXPECT_EQ(trim_to_agreeing_corners(kept, f.boundaries, f.corners, f.corners, off), 0);
+  // 5 cm round panel 0's corner: past the bleed's 4.5 cm reach.
+  std::vector<Seam> far{make_seam(0, 38, 57, 1, 107, 56)};
+  EXPECT_EQ(trim_to_agreeing_corners(far, f.boundaries, f.corners, f.corners), 0);
+  // Panel 1 corner to corner, panel 0 2 cm round each corner: panel 0 trimmed alone (its end that
+  // snap_to_sharp_corners would carry on to the nearer corner outside stays inside).
+  std::vector<Seam> one_sided{make_seam(0, 38, 54, 1, 110, 50)};
+  EXPECT_EQ(trim_to_agreeing_corners(one_sided, f.boundaries, f.corners, f.corners), 1);
+  EXPECT_NEAR(one_sided[0].a.start_cm, 40.0, 1e-9);
+  EXPECT_NEAR(one_sided[0].a.length_cm, 50.0, 1e-9);
+  EXPECT_NEAR(one_sided[0].b.length_cm, 50.0, 1e-9);
 }
 
 TEST(TrimToAgreeingCorners, LeavesAgreeingGentleAndUnmatchedSeams) {
@@ -245,9 +289,12 @@ TEST(TrimToAgreeingCorners, LeavesAgreeingGentleAndUnmatchedSeams) {
   const std::vector<std::vector<double>> none{{}, {}};
   std::vector<Seam> gentle{make_seam(0, 40, 60, 1, 108, 54)};  // no corner is sharp
   EXPECT_EQ(trim_to_agreeing_corners(gentle, f.boundaries, f.corners, none), 0);
-  // Lengths within min_ratio already (52 against 50): left to the other steps.
+  // Lengths within min_ratio already (52 against 50) and the 2 cm past panel 0's corner more than
+  // the bleed's reach allows: left to the other steps.
   std::vector<Seam> close{make_seam(0, 40, 52, 1, 110, 50)};
-  EXPECT_EQ(trim_to_agreeing_corners(close, f.boundaries, f.corners, f.corners), 0);
+  CornerTrimOptions short_reach;
+  short_reach.bleed_max_cm = 1.5;
+  EXPECT_EQ(trim_to_agreeing_corners(close, f.boundaries, f.corners, f.corners, short_reach), 0);
   // Panel 1's end (155) is no corner and none lies in reach inward: no trim leaves it at one.
   std::vector<Seam> unmatched{make_seam(0, 40, 60, 1, 108, 47)};
   EXPECT_EQ(trim_to_agreeing_corners(unmatched, f.boundaries, f.corners, f.corners), 0);
@@ -255,9 +302,20 @@ TEST(TrimToAgreeingCorners, LeavesAgreeingGentleAndUnmatchedSeams) {
   std::vector<Seam> gathered{make_seam(0, 40, 60, 1, 0, 30)};
   EXPECT_EQ(trim_to_agreeing_corners(gathered, f.boundaries, f.corners, f.corners), 0);
   EXPECT_NEAR(gathered[0].a.length_cm, 60.0, 1e-12);
+  EXPECT_THROW(trim_to_agreeing_corners(gathered, f.boundaries, f.corners, {{0.0}}), std::exception);
+}
+
+TEST(TrimToAgreeingCorners, SelfStitchesToo) {
+  Fixture f;
+  // A dart-like self-stitch on panel 0: its right side [40, 90] read 10 cm on (to 100) against its
+  // left side [130, 180], read 4 cm on past 180 ≡ 0.
   std::vector<Seam> self{make_seam(0, 40, 60, 0, 130, 54)};
-  EXPECT_EQ(trim_to_agreeing_corners(self, f.boundaries, f.corners, f.corners), 0);
-  EXPECT_THROW(trim_to_agreeing_corners(self, f.boundaries, f.corners, {{0.0}}), std::exception);
+  EXPECT_EQ(trim_to_agreeing_corners(self, f.boundaries, f.corners, f.corners), 1);
+  expect_sides(self[0], 40.0, 50.0, 130.0, 50.0);
+  CornerTrimOptions off;
+  off.self_seams = false;
+  std::vector<Seam> kept{make_seam(0, 40, 60, 0, 130, 54)};
+  EXPECT_EQ(trim_to_agreeing_corners(kept, f.boundaries, f.corners, f.corners, off), 0);
 }
 
 // align_at_vertices. Panel 0's right side [40, 90] (50 cm) sewn to panel 1's left side read as

@@ -74,6 +74,8 @@ struct SharpCornerOptions {
   double at_corner_cm = 0.5;
   /// The seam's gathering (longer side / shorter) after the move is at most this.
   double max_gathering = 1.25;
+  /// Self-stitches too (a dart's leg).
+  bool self_seams = true;
 };
 
 /// Seam sides that run round a sharp corner by a few cm, or stop a few cm short of one, moved onto
@@ -101,6 +103,16 @@ struct CornerTrimOptions {
   double min_ratio = 1.1;
   /// … and at most this after.
   double max_ratio = 1.03;
+  /// Sides whose lengths already agree (within `min_ratio`) are trimmed too when every end that is
+  /// not at a corner has a sharp corner inside it within `bleed_max_cm` and `bleed_max_fraction`
+  /// of its side: the sides bled round their corners (a circle skirt's side seam read 36.2 cm on
+  /// both panels, 2 cm round the waist's corner and 2.5 round the hem's, where it is 31.9:
+  /// rand_OBAJBSIO0U).
+  bool trim_agreeing_bleeds = true;
+  /// Self-stitches too (a dart's leg read 5.4 cm on past the waist's corner).
+  bool self_seams = true;
+  double bleed_max_cm = 4.5;
+  double bleed_max_fraction = 0.3;
 };
 
 /// Seam sides that both run on round sharp corners, each past its own, trimmed back to them when
@@ -109,11 +121,13 @@ struct CornerTrimOptions {
 /// front (2 cm round each corner), where each is 29.2 cm corner to corner (rand_VBD3L6KDI1).
 /// `snap_to_sharp_corners` needs one end already at a corner; here neither is.
 ///
-/// For each seam between two panels whose correspondence is one linear piece and whose lengths
-/// differ by more than `min_ratio`: each end of each side may stay or move inward onto the
-/// nearest of `sharp[p]` within `max_fraction` of the side. Of the choices that move an end and
-/// leave every end of both sides at a corner (`corners[p]`), the one whose lengths agree best is
-/// taken when they agree within `max_ratio`. Returns the number of seams trimmed.
+/// For each seam whose correspondence is one linear piece and whose lengths differ by more than
+/// `min_ratio`: each end of each side may stay or move inward onto the nearest of `sharp[p]`
+/// within `max_fraction` of the side. Of the choices that move an end and leave every end of both
+/// sides at a corner (`corners[p]`), the one whose lengths agree best is taken when they agree
+/// within `max_ratio`. With `trim_agreeing_bleeds`, seams whose lengths already agree are taken
+/// too, no end moving further than the bleed's reach; with `self_seams`, self-stitches too.
+/// Returns the number of seams trimmed.
 int trim_to_agreeing_corners(std::vector<Seam>& seams, const std::vector<Boundary>& boundaries,
                              const std::vector<std::vector<double>>& corners,
                              const std::vector<std::vector<double>>& sharp, const CornerTrimOptions& options = {});
