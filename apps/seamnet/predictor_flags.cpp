@@ -81,8 +81,8 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                "leave seam sides that both run on past sharp corners as the maps read them instead of trimming them "
                "back to the corners where the lengths then agree (ablation)");
   cmd.add_flag("--no-trim-bleeds", f.no_trim_bleeds,
-               "leave seams whose two lengths agree but whose sides both ran a few cm past their sharp corners as the "
-               "maps read them instead of trimming them back (ablation)");
+               "leave seams whose two lengths agree but whose sides ran a few cm past their sharp corners as the maps "
+               "read them instead of trimming them back (ablation)");
   cmd.add_flag("--no-self-corners", f.no_self_corners,
                "leave self-stitches (darts) out of the trim back to agreeing corners and the snap onto sharp "
                "corners (ablation)");

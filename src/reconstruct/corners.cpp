@@ -179,7 +179,7 @@ int trim_to_agreeing_corners(std::vector<Seam>& seams, const std::vector<Boundar
   int trimmed = 0;
   for (Seam& s : seams) {
     if ((s.panel_a == s.panel_b && !o.self_seams) || s.knots.size() != 2) continue;
-    // Lengths that already agree: only both sides' short bleeds round their corners are trimmed.
+    // Lengths that already agree: only short bleeds round their corners are trimmed.
     const bool agree = ratio(s.a.length_cm, s.b.length_cm) <= o.min_ratio;
     if (agree && !o.trim_agreeing_bleeds) continue;
     // Per side: the trims (from its start, from its end) it may take, each leaving both ends at

@@ -109,10 +109,10 @@ struct CornerTrimOptions {
   /// both panels, 2 cm round the waist's corner and 2.5 round the hem's, where it is 31.9:
   /// rand_OBAJBSIO0U).
   bool trim_agreeing_bleeds = true;
-  /// Self-stitches too (a dart's leg read 5.4 cm on past the waist's corner).
-  bool self_seams = true;
   double bleed_max_cm = 4.5;
   double bleed_max_fraction = 0.3;
+  /// Self-stitches too (a dart's leg read 5.4 cm on past the waist's corner: gc_s1234_00125).
+  bool self_seams = true;
 };
 
 /// Seam sides that both run on round sharp corners, each past its own, trimmed back to them when
