@@ -2632,12 +2632,13 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
   dbg("tiers");
   if (options_.share_junctions)
     added += share_junctions_by_length(rec.seams, boundaries, corners, out.labels, options_.junction_share);
-  if (options_.trim_corners)
-    added += trim_to_agreeing_corners(rec.seams, boundaries, corners, real_vertices(canon, options_.sharp_turn_deg),
-                                      options_.corner_trim);
-  if (options_.sharp_corners)
-    added += snap_to_sharp_corners(rec.seams, boundaries, corners, real_vertices(canon, options_.sharp_turn_deg),
-                                   options_.sharp_corner_options);
+  if (options_.trim_corners || options_.sharp_corners) {
+    const std::vector<std::vector<double>> sharp = real_vertices(canon, options_.sharp_turn_deg);
+    if (options_.trim_corners)
+      added += trim_to_agreeing_corners(rec.seams, boundaries, corners, sharp, options_.corner_trim);
+    if (options_.sharp_corners)
+      added += snap_to_sharp_corners(rec.seams, boundaries, corners, sharp, options_.sharp_corner_options);
+  }
   if (options_.extend_to_corners)
     added += extend_to_corners(rec.seams, boundaries, corners, options_.corner_extension);
   if (added > 0) classify_seams(rec.seams, pattern, boundaries);

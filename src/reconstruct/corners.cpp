@@ -175,12 +175,11 @@ int trim_to_agreeing_corners(std::vector<Seam>& seams, const std::vector<Boundar
   SEAMNET_CHECK(corners.size() == boundaries.size() && sharp.size() == boundaries.size(),
                 "trim_to_agreeing_corners: " << corners.size() << " and " << sharp.size() << " corner lists for "
                                              << boundaries.size() << " boundaries");
-  auto ratio = [](double x, double y) { return std::max(x, y) / std::max(1e-9, std::min(x, y)); };
   int trimmed = 0;
   for (Seam& s : seams) {
     if ((s.panel_a == s.panel_b && !o.self_seams) || s.knots.size() != 2) continue;
     // Lengths that already agree: only short bleeds round their corners are trimmed.
-    const bool agree = ratio(s.a.length_cm, s.b.length_cm) <= o.min_ratio;
+    const bool agree = length_ratio(s.a.length_cm, s.b.length_cm) <= o.min_ratio;
     if (agree && !o.trim_agreeing_bleeds) continue;
     // Per side: the trims (from its start, from its end) it may take, each leaving both ends at
     // corners.
@@ -213,7 +212,7 @@ int trim_to_agreeing_corners(std::vector<Seam>& seams, const std::vector<Boundar
     for (const auto& ca : choices[0])
       for (const auto& cb : choices[1]) {
         if (ca.first + ca.second + cb.first + cb.second <= 0) continue;
-        const double r = ratio(s.a.length_cm - ca.first - ca.second, s.b.length_cm - cb.first - cb.second);
+        const double r = length_ratio(s.a.length_cm - ca.first - ca.second, s.b.length_cm - cb.first - cb.second);
         if (r <= best) {
           best = r;
           take = std::make_pair(ca, cb);

@@ -23,9 +23,6 @@ struct Segment {
 
 double end_of(const BoundaryInterval& iv, const Boundary& b) { return b.wrap(iv.start_cm + iv.length_cm); }
 
-// How many times the longer of two sewn lengths is the shorter.
-double length_ratio(double x, double y) { return std::max(x, y) / std::max(1e-9, std::min(x, y)); }
-
 // Step 1: runs above threshold on a loop.
 std::vector<Segment> extract_segments(const BoundaryEvidence& ev, const Boundary& b, const std::vector<double>& corners,
                                       const ReconstructOptions& opt) {
@@ -626,6 +623,8 @@ bool balance_cluster(std::vector<Cluster>& cs, size_t c, std::vector<bool>& used
 }
 
 }  // namespace
+
+double length_ratio(double x, double y) { return std::max(x, y) / std::max(1e-9, std::min(x, y)); }
 
 ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Boundary>& bs,
                                     const std::vector<PairEvidence>& evidence, const ReconstructOptions& opt) {

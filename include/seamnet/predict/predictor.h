@@ -414,8 +414,9 @@ struct PredictorOptions {
   /// Reconstruction for learned maps: a sample is sewn at map value ≥ 0.2 (after exclusive
   /// samples only the winning map has a value there), runs < 2 cm dropped (unless they snap to a
   /// whole short edge), matched clusters whose lengths differ more than 3× dropped, seams below
-  /// confidence 0.4 dropped unless their maps alone are ≥ 0.9 sure, clusters balanced (step 3b) (each measured on gcd val,
-  /// docs/RESULTS.md "How each step of the predictor was chosen", "Session 28").
+  /// confidence 0.4 dropped unless their maps alone are ≥ 0.9 sure, clusters balanced (step 3b)
+  /// (each measured on gcd val, docs/RESULTS.md "How each step of the predictor was chosen",
+  /// "Session 28", "Session 35").
   ReconstructOptions reconstruct = [] {
     ReconstructOptions r;
     r.threshold = 0.2;

@@ -95,6 +95,9 @@ ReconstructResult reconstruct_seams(const Pattern& pattern, const std::vector<Bo
                                     const std::vector<PairEvidence>& evidence,
                                     const ReconstructOptions& options = {});
 
+/// How many times the longer of two sewn lengths is the shorter (≥ 1).
+double length_ratio(double x, double y);
+
 /// The part of seam `s` between fractions u0 and u1 of side A, the correspondence taken linear
 /// (two knots).
 Seam sub_seam(const Seam& s, double u0, double u1, const Boundary& a, const Boundary& b);
