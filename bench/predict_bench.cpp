@@ -8,7 +8,8 @@
 // PredictorOptions::sides_apart, SEAMNET_BENCH_STACK_TIERS=0 PredictorOptions::stack_tiers,
 // SEAMNET_BENCH_SHARP_CORNERS=0 PredictorOptions::sharp_corners, SEAMNET_BENCH_ALIGN_VERTICES=0
 // PredictorOptions::align_vertices, SEAMNET_BENCH_TRIM_CORNERS=0 PredictorOptions::trim_corners,
-// SEAMNET_BENCH_BALANCE_CLUSTERS=0 ReconstructOptions::balance_clusters.
+// SEAMNET_BENCH_BALANCE_CLUSTERS=0 ReconstructOptions::balance_clusters, SEAMNET_BENCH_REJOIN=0
+// PredictorOptions::rejoin_groups.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -55,6 +56,7 @@ void BM_Predict(benchmark::State& state) {
   if (const char* k = std::getenv("SEAMNET_BENCH_ALIGN_VERTICES")) o.align_vertices = std::atoi(k) != 0;
   if (const char* k = std::getenv("SEAMNET_BENCH_TRIM_CORNERS")) o.trim_corners = std::atoi(k) != 0;
   if (const char* k = std::getenv("SEAMNET_BENCH_BALANCE_CLUSTERS")) o.reconstruct.balance_clusters = std::atoi(k) != 0;
+  if (const char* k = std::getenv("SEAMNET_BENCH_REJOIN")) o.rejoin_groups = std::atoi(k) != 0;
   if (!std::filesystem::exists(o.topology_model) || !std::filesystem::exists(o.seam_model)) {
     state.SkipWithError(("no models in " + dir).c_str());
     return;

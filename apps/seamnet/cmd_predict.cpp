@@ -87,6 +87,7 @@ void predict_one(const Predictor& predictor, const Args& a, const std::string& i
       std::snprintf(buf, sizeof buf, " (read at %.2f× its size: at its own, panels were left unsewn)", p.scale);
       std::cerr << buf;
     }
+    if (p.rejoined) std::cerr << " (read again with more candidate pairs: the first reading left panel groups apart)";
     std::cerr << " → " << json_out << "\n";
     for (const std::string& w : p.warnings) std::cerr << "  warning: " << w << "\n";
   }

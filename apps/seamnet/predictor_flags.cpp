@@ -175,6 +175,9 @@ void add_predictor_flags(CLI::App& cmd, PredictorFlags& f) {
                  "with the fewest unsewn panels)")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
+  cmd.add_flag("--no-rejoin", f.no_rejoin,
+               "keep a reading whose seams leave the panels in separate groups, instead of reading the pattern again "
+               "with the pairs that could join them as candidates (ablation)");
   cmd.add_option("--drop-disagreeing", f.drop_disagreeing_cm,
                  "drop seams up to this long (cm) whose ends disagree with the seams around them whichever way they "
                  "are joined, before band ends are closed (0: keep them)")
@@ -237,6 +240,7 @@ void apply_predictor_flags(const PredictorFlags& f, PredictorOptions& po) {
   po.mirror_seams = !f.no_mirror_seams;
   po.symmetry.twins = !f.no_mirror_twins;
   po.rescale_factors = f.rescale;
+  if (f.no_rejoin) po.rejoin_groups = false;
   po.junction_directions = !f.no_junction_directions;
   po.drop_disagreeing_cm = f.drop_disagreeing_cm;
   po.uncross_seams = !f.no_uncross;

@@ -52,7 +52,7 @@ struct PredictorFlags {
   std::vector<double> rescale = PredictorOptions().rescale_factors;
   bool no_twins = false, no_loop_direction = false, no_ring = false, no_ring_partners = false, no_ring_tails = false,
        no_close_junctions = false, no_groups = false, no_tubes = false, no_halves = false, no_neckline = false,
-       halves_json = false, no_convention = false, no_mirror_seams = false, no_unsewn_whole = false, no_mirror_twins = false, no_rescale = false,
+       halves_json = false, no_convention = false, no_mirror_seams = false, no_unsewn_whole = false, no_mirror_twins = false, no_rescale = false, no_rejoin = false,
        no_junction_directions = false;
 };
 

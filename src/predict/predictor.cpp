@@ -1849,11 +1849,139 @@ std::vector<bool> unsewn_panels(const std::vector<Seam>& seams, size_t n) {
   return unsewn;
 }
 
+/// Per panel the group the seams put it in (a panel without seams is a group of its own), as the
+/// index of one of the group's panels.
+std::vector<size_t> seam_group_of(const std::vector<Seam>& seams, size_t n) {
+  std::vector<size_t> root(n);
+  for (size_t i = 0; i < n; ++i) root[i] = i;
+  auto find = [&](size_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  for (const Seam& s : seams)
+    if (s.panel_a >= 0 && s.panel_b >= 0 && static_cast<size_t>(s.panel_a) < n && static_cast<size_t>(s.panel_b) < n)
+      root[find(static_cast<size_t>(s.panel_a))] = find(static_cast<size_t>(s.panel_b));
+  for (size_t i = 0; i < n; ++i) root[i] = find(i);
+  return root;
+}
+
+/// How many groups the seams join the n panels into.
+int seam_groups(const std::vector<Seam>& seams, size_t n) {
+  const std::vector<size_t> group = seam_group_of(seams, n);
+  int count = 0;
+  for (size_t i = 0; i < n; ++i) count += group[i] == i;
+  return count;
+}
+
 }  // namespace
+
+std::vector<std::pair<int, int>> joining_pairs(const Pattern& pattern, const std::vector<Seam>& seams,
+                                               const RejoinOptions& o) {
+  const size_t n = pattern.panels.size();
+  // Groups, and the largest one by area (the garment's body).
+  const std::vector<size_t> group = seam_group_of(seams, n);
+  auto find = [&](size_t i) { return group[i]; };
+  std::vector<double> group_area(n, 0.0);
+  for (size_t i = 0; i < n; ++i) group_area[find(i)] += std::abs(pattern.panels[i].signed_area());
+  const size_t body = static_cast<size_t>(std::max_element(group_area.begin(), group_area.end()) - group_area.begin());
+  // Per panel the stretches no seam covers (on a grid of `step` cm), as lengths.
+  const double step = 0.5;
+  std::vector<std::vector<double>> free_runs(n);
+  std::vector<double> perimeter(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Boundary boundary(pattern.panels[i]);
+    const double loop = perimeter[i] = boundary.length();
+    const size_t cells = std::max<size_t>(1, static_cast<size_t>(std::ceil(loop / step)));
+    std::vector<bool> sewn(cells, false), corner(cells, false);
+    // Sharp corners end stretches: the edges of a panel no seam touches are stretches of their own.
+    for (int k = 0; k < boundary.edge_count(); ++k) {
+      const double at = boundary.edge_start(k), eps = std::min(0.05, 0.25 * boundary.edge_length(k));
+      const Vec2 before = boundary.tangent_at(boundary.wrap(at - eps)), after = boundary.tangent_at(at + eps);
+      const double turn = std::acos(std::clamp(before.dot(after), -1.0, 1.0)) * 180.0 / M_PI;
+      if (turn >= o.corner_turn_deg) corner[std::min(cells - 1, static_cast<size_t>(at / step))] = true;
+    }
+    for (const Seam& s : seams)
+      for (auto [panel, side] : {std::make_pair(s.panel_a, &s.a), std::make_pair(s.panel_b, &s.b)}) {
+        if (panel != static_cast<int>(i)) continue;
+        for (double t = 0; t < side->length_cm; t += step) {
+          double at = std::fmod(side->start_cm + t, loop);
+          if (at < 0) at += loop;
+          sewn[std::min(cells - 1, static_cast<size_t>(at / step))] = true;
+        }
+      }
+    size_t first = 0;  // a sewn cell or a corner
+    while (first < cells && !sewn[first] && !corner[first]) ++first;
+    if (first == cells) {
+      free_runs[i].push_back(loop);
+      continue;
+    }
+    size_t run = 0;
+    for (size_t k = 1; k <= cells; ++k) {  // from just after `first`, once round
+      const size_t c = (first + k) % cells;
+      if (!sewn[c] && !corner[c]) {
+        ++run;
+        continue;
+      }
+      if (corner[c] && !sewn[c]) ++run;  // the corner's cell closes the stretch before it
+      if (static_cast<double>(run) * step >= o.min_free_cm) free_runs[i].push_back(static_cast<double>(run) * step);
+      run = 0;
+    }
+  }
+  // Copies (and mirror twins): equal perimeters and areas.
+  auto copies = [&](size_t i, size_t j) {
+    const double ai = std::abs(pattern.panels[i].signed_area()), aj = std::abs(pattern.panels[j].signed_area());
+    return std::abs(perimeter[i] - perimeter[j]) <= 1e-3 * std::max(perimeter[i], perimeter[j]) &&
+           std::abs(ai - aj) <= 1e-3 * std::max(ai, aj);
+  };
+  std::vector<size_t> kind(n);
+  for (size_t i = 0; i < n; ++i) {
+    kind[i] = i;
+    for (size_t j = 0; j < i; ++j)
+      if (copies(i, j)) {
+        kind[i] = kind[j];
+        break;
+      }
+  }
+  const double cloth = std::accumulate(group_area.begin(), group_area.end(), 0.0);
+  if (std::getenv("SEAMNET_DEBUG_REJOIN"))
+    for (size_t i = 0; i < n; ++i) {
+      std::fprintf(stderr, "rejoin: panel %zu group %zu kind %zu free", i, find(i), kind[i]);
+      for (double r : free_runs[i]) std::fprintf(stderr, " %.1f", r);
+      if (find(i) == i && i != body) std::fprintf(stderr, " (group share %.3f)", group_area[i] / cloth);
+      std::fprintf(stderr, "\n");
+    }
+  std::vector<std::pair<int, int>> out;
+  for (size_t g = 0; g < n; ++g) {
+    if (find(g) == body || free_runs[g].empty() || group_area[find(g)] > o.max_group_share * cloth) continue;
+    std::map<size_t, double> closest;  // kind → |log length ratio| of its closest pair of stretches
+    for (size_t m = 0; m < n; ++m) {
+      if (find(m) == find(g) || kind[m] == kind[g]) continue;
+      for (double rg : free_runs[g])
+        for (double rm : free_runs[m]) {
+          const double r = std::abs(std::log(rm / rg));
+          if (r > std::log(o.max_length_ratio)) continue;
+          auto it = closest.find(kind[m]);
+          if (it == closest.end() || r < it->second) closest[kind[m]] = r;
+        }
+    }
+    std::vector<std::pair<double, size_t>> kinds;
+    for (auto [k, r] : closest) kinds.emplace_back(r, k);
+    std::sort(kinds.begin(), kinds.end());
+    if (static_cast<int>(kinds.size()) > o.max_kinds) kinds.resize(static_cast<size_t>(o.max_kinds));
+    for (auto [r, k] : kinds)
+      for (size_t m = 0; m < n; ++m) {
+        if (kind[m] != k || find(m) == find(g)) continue;
+        const std::pair<int, int> p(static_cast<int>(std::min(g, m)), static_cast<int>(std::max(g, m)));
+        if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+      }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) const {
   Prediction best = predict_at_scale(input, oracle);
-  if (oracle != nullptr || options_.rescale_factors.empty() || input.panels.size() < 2) return best;
+  if (oracle != nullptr || input.panels.size() < 2) return best;
   auto unsewn_count = [&](const Prediction& p) {
     const std::vector<bool> u = unsewn_panels(p.seams, input.panels.size());
     return std::count(u.begin(), u.end(), true);
@@ -1876,6 +2004,38 @@ Prediction Predictor::predict(const Pattern& input, const OracleHints* oracle) c
       fewest = u;
       p.scale = k;
       best = std::move(p);
+    }
+  }
+  // A garment is one piece of cloth: where the seams leave panels in more than one group, the
+  // pattern is read again with the pairs that could join the groups made candidates, and that
+  // reading is kept when it joins groups (fewer groups; on a tie, fewer panels unsewn).
+  if (options_.rejoin_groups && forced_pairs_.empty()) {
+    const size_t n = input.panels.size();
+    const int parts = seam_groups(best.seams, n);
+    if (parts > 1) {
+      Predictor with(*this);
+      with.forced_pairs_ = joining_pairs(input, best.seams, options_.rejoin);
+      with.forced_panel_count_ = n;
+      // Many pairs: many panels apart (the gores of a skirt stage 1 did not link), not a cuff or
+      // a collar; reading them all again would cost more than it could mend.
+      if (static_cast<int>(with.forced_pairs_.size()) > options_.rejoin.max_pairs) with.forced_pairs_.clear();
+      if (!with.forced_pairs_.empty()) {
+        Prediction p = with.predict(input, nullptr);
+        s1 += p.seconds_stage1;
+        s2 += p.seconds_stage2;
+        s3 += p.seconds_reconstruct;
+        const int again = seam_groups(p.seams, n);
+        if (std::getenv("SEAMNET_DEBUG_REJOIN")) {
+          std::fprintf(stderr, "rejoin: %d groups -> %d, unsewn %ld -> %ld, pairs", parts, again,
+                       static_cast<long>(unsewn_count(best)), static_cast<long>(unsewn_count(p)));
+          for (auto [a, b] : with.forced_pairs_) std::fprintf(stderr, " %d-%d", a, b);
+          std::fprintf(stderr, "\n");
+        }
+        if (again < parts || (again == parts && unsewn_count(p) < unsewn_count(best))) {
+          p.rejoined = true;
+          best = std::move(p);
+        }
+      }
     }
   }
   best.seconds_stage1 = s1;
@@ -2382,6 +2542,17 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
            label_pair_plausibility(rows[static_cast<size_t>(a)], rows[static_cast<size_t>(b)]) >=
                options_.min_label_pair_plausibility;
   };
+  // Pairs a reading that left the panels in groups asked for (joining_pairs), by the input's
+  // panel indices: only where this pattern has the input's panels (not its halves).
+  auto forced = [&](int a, int b) {
+    return static_cast<size_t>(n) == forced_panel_count_ &&
+           std::binary_search(forced_pairs_.begin(), forced_pairs_.end(), std::make_pair(a, b));
+  };
+  for (auto [a, b] : forced_pairs_)
+    if (static_cast<size_t>(n) == forced_panel_count_) {
+      const double p = std::max(pair_p[a][b], options_.rejoin.pair_probability);
+      pair_p[a][b] = pair_p[b][a] = p;
+    }
   std::vector<std::pair<int, int>> ordered;
   for (int a = 0; a < n; ++a) {
     if (options_.self_pairs) {
@@ -2391,9 +2562,10 @@ Prediction Predictor::predict_loops_as_given(const Pattern& pattern, const Oracl
     for (int b = a + 1; b < n; ++b)
       if (oracle && oracle->use_pairs
               ? std::find(oracle->pairs.begin(), oracle->pairs.end(), std::make_pair(a, b)) != oracle->pairs.end()
-              : pair_p[a][b] >= threshold_ && within_cap(a, b) && plausible(a, b) &&
-                    !(oracle && std::find(oracle->excluded_pairs.begin(), oracle->excluded_pairs.end(),
-                                          std::make_pair(a, b)) != oracle->excluded_pairs.end())) {
+              : forced(a, b) ||
+                    (pair_p[a][b] >= threshold_ && within_cap(a, b) && plausible(a, b) &&
+                     !(oracle && std::find(oracle->excluded_pairs.begin(), oracle->excluded_pairs.end(),
+                                           std::make_pair(a, b)) != oracle->excluded_pairs.end()))) {
         ordered.emplace_back(a, b);
         ordered.emplace_back(b, a);
         out.candidate_pairs.emplace_back(a, b);

@@ -226,6 +226,44 @@ Panel bodice(const std::string& name, double neck) {
                                           {-8, 65}, {-15, 60}, {-17, 45}, {-25, 35}});
 }
 
+// A body (a sleeve sewn to a bodice) and a cuff tube left apart: the cuffs (10 cm long edges, their
+// short edges sewn to each other) are paired with the sleeve, whose unsewn hem (12 cm) is within
+// 1.6x of their long edges, but not with the bodice (its unsewn stretches 30 cm and more), not
+// with each other (copies) and the body's panels not among themselves.
+TEST(JoiningPairs, PanelsOutsideTheBodyMeetUnsewnStretchesOfTheirLength) {
+  using testing_patterns::make_seam;
+  using testing_patterns::rect;
+  Pattern p;
+  p.panels.push_back(rect("bodice", 0, 0, 40, 60));      // 0: loop 200 cm
+  p.panels.push_back(rect("sleeve", 50, 0, 12, 50));     // 1: hem [0, 12]
+  p.panels.push_back(rect("cuff_a", 70, 0, 10, 3));      // 2: long edges [0, 10], [13, 23]
+  p.panels.push_back(rect("cuff_b", 70, 10, 10, 3));     // 3: a copy of 2
+  std::vector<Seam> seams{make_seam(0, 40, 60, 1, 12, 112),  // the sleeve sewn all round but its hem
+                          make_seam(2, 10, 3, 3, 23, 3), make_seam(2, 23, 3, 3, 10, 3)};
+  const std::vector<std::pair<int, int>> pairs = joining_pairs(p, seams, RejoinOptions());
+  EXPECT_EQ(pairs, (std::vector<std::pair<int, int>>{{1, 2}, {1, 3}}));
+  // A stricter length ratio (12 / 10 = 1.2 > 1.1) leaves none.
+  RejoinOptions strict;
+  strict.max_length_ratio = 1.1;
+  EXPECT_TRUE(joining_pairs(p, seams, strict).empty());
+  // One group: nothing to join.
+  seams.push_back(make_seam(1, 0, 12, 2, 0, 10));
+  seams.push_back(make_seam(1, 0, 12, 3, 0, 10));
+  EXPECT_TRUE(joining_pairs(p, seams, RejoinOptions()).empty());
+}
+
+// A panel no seam touches offers each of its edges.
+TEST(JoiningPairs, AnUnsewnPanelOffersItsEdges) {
+  using testing_patterns::make_seam;
+  using testing_patterns::rect;
+  Pattern p;
+  p.panels.push_back(rect("body", 0, 0, 40, 12));  // 0: sewn but for its 12 cm edges
+  p.panels.push_back(rect("band", 50, 0, 10, 2));   // 1: no seam; edges 10, 2, 10, 2
+  const std::vector<Seam> seams{make_seam(0, 0, 40, 0, 52, 40)};
+  const std::vector<std::pair<int, int>> pairs = joining_pairs(p, seams, RejoinOptions());
+  EXPECT_EQ(pairs, (std::vector<std::pair<int, int>>{{0, 1}}));
+}
+
 TEST(BodicesByNeckline, TheDeeperNecklineIsTheFront) {
   Pattern p;
   p.panels = {bodice("back", 2.0), bodice("front", 9.0), testing_patterns::rect("band", 40, 0, 40, 5)};

@@ -131,6 +131,26 @@ double grain_turn(const Pattern& pattern);
 std::vector<int> bodices_by_neckline(const Pattern& upright, const HalvedPattern& halved,
                                      const std::vector<int>& half_labels, double min_difference_cm = 1.0);
 
+/// PredictorOptions::rejoin (joining_pairs).
+struct RejoinOptions {
+  /// Unsewn stretches (ended by seams and by corners turning at least corner_turn_deg) shorter
+  /// than this (cm) are not paired.
+  double min_free_cm = 3.0;
+  double corner_turn_deg = 45.0;
+  /// Only groups of at most this share of the cloth's area are paired (cuffs, collars; not a
+  /// skirt's tier).
+  double max_group_share = 0.05;
+  /// A pair's two unsewn stretches are at most this many times as long as each other.
+  double max_length_ratio = 1.6;
+  /// Kinds of partner (a panel with its copies and mirror twins) per panel outside the largest
+  /// group, the closest in unsewn length first.
+  int max_kinds = 8;
+  /// No second reading when there are more pairs than this.
+  int max_pairs = 100;
+  /// The pair probability the pairs get (at least) as candidates.
+  double pair_probability = 0.5;
+};
+
 struct PredictorOptions {
   /// See Orientation; the turn applied is reported in Prediction::turn_deg.
   Orientation orientation = Orientation::kGrain;
@@ -266,6 +286,12 @@ struct PredictorOptions {
   /// wide) reads as trousers and a skirt at its own size. Empty: never. docs/RESULTS.md
   /// ("Session 15").
   std::vector<double> rescale_factors{1.3, 0.8};
+  /// A garment is one piece of cloth: when the seams leave the panels in more than one group
+  /// (cuffs read as collars, their pairs with the sleeves under the candidate threshold), the
+  /// pattern is read again with the pairs that could join the groups (joining_pairs) made
+  /// candidates, and that reading is kept when it joins groups (Prediction::rejoined).
+  bool rejoin_groups = true;
+  RejoinOptions rejoin;
   /// Before exclusive samples, a stretch that two twin partners claim goes to the pair whose sides
   /// have equal lengths (resolve_twin_claims). Measured in docs/RESULTS.md ("Session 7: twin claims
   /// decided by length").
@@ -446,9 +472,19 @@ struct Prediction {
   std::vector<int> mirrored_panels;
   /// The scale the kept reading saw the pattern at (PredictorOptions::rescale_factors; 1: as given).
   double scale = 1.0;
+  /// The kept reading is the one at PredictorOptions::rejoin_threshold (the first left the panels in
+  /// separate groups).
+  bool rejoined = false;
   /// Wall time of the steps (s): inputs + stage 1, stage 2 (seam maps), reconstruction + writer check.
   double seconds_stage1 = 0, seconds_stage2 = 0, seconds_reconstruct = 0;
 };
+
+/// The pairs that could join a reading's groups of panels: each panel of a group other than the
+/// largest (by area) and of at most max_group_share of the cloth is paired with the panels of other groups that have a stretch no seam covers within
+/// max_length_ratio of one of its own; of those, the max_kinds kinds (a panel, its copies and
+/// mirror twins) closest in length, not its own kind.
+std::vector<std::pair<int, int>> joining_pairs(const Pattern& pattern, const std::vector<Seam>& seams,
+                                               const RejoinOptions& options);
 
 /// Σ over label pairs (x, y) sewn together somewhere in the training split of pa[x]·pb[y]: how
 /// likely two panels with these label probabilities are a pair of kinds that is ever sewn.
@@ -761,6 +797,10 @@ class Predictor {
   /// (per input panel, or empty): pieces shown whole whatever their shape.
   Prediction predict_turned(const Pattern& input, double turn_deg, const std::vector<bool>& keep_whole = {}) const;
   double threshold_ = 0.5;
+  /// Candidates whatever stage 1 says (joining_pairs of a first reading), for patterns of
+  /// forced_panel_count_ panels: sorted (a < b) input indices.
+  std::vector<std::pair<int, int>> forced_pairs_;
+  size_t forced_panel_count_ = 0;
 };
 
 }  // namespace seamnet
