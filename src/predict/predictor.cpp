@@ -1894,12 +1894,8 @@ std::vector<std::pair<int, int>> joining_pairs(const Pattern& pattern, const std
     const size_t cells = std::max<size_t>(1, static_cast<size_t>(std::ceil(loop / step)));
     std::vector<bool> sewn(cells, false), corner(cells, false);
     // Sharp corners end stretches: the edges of a panel no seam touches are stretches of their own.
-    for (int k = 0; k < boundary.edge_count(); ++k) {
-      const double at = boundary.edge_start(k), eps = std::min(0.05, 0.25 * boundary.edge_length(k));
-      const Vec2 before = boundary.tangent_at(boundary.wrap(at - eps)), after = boundary.tangent_at(at + eps);
-      const double turn = std::acos(std::clamp(before.dot(after), -1.0, 1.0)) * 180.0 / M_PI;
-      if (turn >= o.corner_turn_deg) corner[std::min(cells - 1, static_cast<size_t>(at / step))] = true;
-    }
+    for (double at : corner_positions(pattern.panels[i], boundary, o.corner_turn_deg))
+      corner[std::min(cells - 1, static_cast<size_t>(at / step))] = true;
     for (const Seam& s : seams)
       for (auto [panel, side] : {std::make_pair(s.panel_a, &s.a), std::make_pair(s.panel_b, &s.b)}) {
         if (panel != static_cast<int>(i)) continue;

@@ -133,7 +133,7 @@ std::vector<int> bodices_by_neckline(const Pattern& upright, const HalvedPattern
 
 /// PredictorOptions::rejoin (joining_pairs).
 struct RejoinOptions {
-  /// Unsewn stretches (ended by seams and by corners turning at least corner_turn_deg) shorter
+  /// Unsewn stretches (ended by seams and by corners turning more than corner_turn_deg) shorter
   /// than this (cm) are not paired.
   double min_free_cm = 3.0;
   double corner_turn_deg = 45.0;
